@@ -1,0 +1,21 @@
+# Benchmarks (never timed unit tests). See docs/benchmarks.md for the commands and numbers.
+# The reference mapper needs VTK's rendering modules, which the engine never links; they are
+# listed one by one here because a bare find_package(VTK) drags VTK's Qt5 module in.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingVolume
+    RenderingVolumeOpenGL2)
+# The VTK targets were imported by the root's find_package, and CMake resolves their link
+# interfaces there: the X11 and GLEW targets found just now must be visible from that scope.
+foreach(dep X11::X11 GLEW::GLEW)
+    if(TARGET ${dep})
+        set_target_properties(${dep} PROPERTIES IMPORTED_GLOBAL TRUE)
+    endif()
+endforeach()
+
+add_executable(tfs-bench-render render_bench.cpp vtk_reference.cpp)
+target_link_libraries(tfs-bench-render PRIVATE tfs_io tfs_render tfs_tf tfs_core CLI11::CLI11
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+# Registers the OpenGL overrides (render window, ray-cast image display) with VTK's factories.
+vtk_module_autoinit(TARGETS tfs-bench-render MODULES
+    VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)

@@ -1,0 +1,51 @@
+#pragma once
+// A scalar volume in data units (HU for CT), with its voxel spacing. Voxels are stored as float
+// so that every reader and the renderer share one representation whatever the file's type.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tfs {
+
+/// Scalar type of the voxels as stored in the file (the data itself is converted to float).
+enum class ScalarType { UInt8, Int8, UInt16, Int16, UInt32, Int32, Float32, Float64 };
+
+/// "uint8", "int16", ... (the NRRD spellings).
+const char* toString(ScalarType type);
+/// Parses "uint8", "int16", "uint16", "float32"/"float" ... Throws InputError on an unknown name.
+ScalarType parseScalarType(const std::string& name);
+/// Bytes per voxel of the type.
+std::size_t byteSize(ScalarType type);
+
+struct Volume {
+    std::array<int, 3> dims{0, 0, 0};              ///< voxels along x (fastest), y, z
+    std::array<double, 3> spacing{1.0, 1.0, 1.0};  ///< mm between voxel centres
+    std::array<double, 3> origin{0.0, 0.0, 0.0};   ///< position of voxel (0,0,0), mm
+    ScalarType sourceType = ScalarType::Float32;   ///< type in the file it was read from
+    std::vector<float> data;                       ///< x fastest, then y, then z
+    std::string source;                            ///< file or folder it was read from
+
+    [[nodiscard]] std::size_t voxelCount() const {
+        return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+    }
+    [[nodiscard]] std::size_t index(int i, int j, int k) const {
+        return (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + i;
+    }
+    [[nodiscard]] float at(int i, int j, int k) const { return data[index(i, j, k)]; }
+    /// Physical extent (mm) from the first to the last voxel centre along each axis.
+    [[nodiscard]] std::array<double, 3> extent() const {
+        return {(dims[0] - 1) * spacing[0], (dims[1] - 1) * spacing[1], (dims[2] - 1) * spacing[2]};
+    }
+};
+
+/// Minimum and maximum voxel value. Throws InputError (naming volume.source) when the volume is
+/// empty or holds NaN or infinite values.
+std::array<float, 2> valueRange(const Volume& volume);
+
+/// Checks dims > 0, data size = voxel count, spacing > 0 and finite, values finite.
+/// Throws InputError naming volume.source.
+void validate(const Volume& volume);
+
+}  // namespace tfs

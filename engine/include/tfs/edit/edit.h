@@ -1,0 +1,87 @@
+#pragma once
+// One DVRI edit (paper sections 4-6): fuse, blend and delete operations on source images become
+// one energy; the TF producer searches the TF whose image minimises it, starting from (and never
+// worse than) the best linear combination of the source TFs.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tfs/core/camera.h"
+#include "tfs/core/image.h"
+#include "tfs/optimize/optimizer.h"
+#include "tfs/render/renderer.h"
+#include "tfs/similarity/metric.h"
+#include "tfs/tf/transfer_function.h"
+
+namespace tfs {
+
+enum class EditOp { Fuse, Blend, Delete };
+const char* toString(EditOp op);
+
+struct EditSource {
+    std::string label;  ///< e.g. the TF's file name, for messages and reports
+    TransferFunction tf;
+    double weight = 1.0;           ///< fuse: the vote V_k; blend: alpha_k; delete: unused
+    std::optional<Mask> mask;      ///< fuse/blend: the feature; delete: region A to remove
+    std::optional<Camera> camera;  ///< the view the source (and its mask) was made in
+};
+
+struct EditOperation {
+    EditOp op = EditOp::Fuse;
+    std::vector<EditSource> sources;  ///< fuse: >= 1; blend: 2; delete: 1 (with mask)
+};
+
+struct EditRequest {
+    std::vector<EditOperation> operations;
+    Camera camera;          ///< the common target view
+    RenderSettings render;  ///< the optimisation image (the paper uses 256 x 256)
+    std::string metric = "contour";
+    MetricOptions metricOptions;
+    std::string optimizer = "ga";
+    OptimizerSettings optimizerSettings;
+    int linearSteps = 0;  ///< weight-grid steps per source for the linear baseline; 0 = auto
+};
+
+/// What one energy term measured.
+struct TermReport {
+    std::size_t operation = 0, source = 0;  ///< indices in the request
+    std::string label, role;                ///< role: "vote", "alpha", "remove", "keep"
+    double coefficient = 0, target = 0, similarity = 0;
+    double floor = 0;           ///< S of a blank (background) image
+    std::vector<double> cross;  ///< S of every term's source image against this one
+};
+
+struct LinearBaseline {
+    std::vector<double> weights;  ///< one per distinct source TF, in request order
+    double energy = 0;
+    std::vector<double> similarity;  ///< per term
+    TransferFunction tf;
+    Image image;
+};
+
+struct EditResult {
+    TransferFunction tf;
+    Image image;  ///< at the optimisation size
+    double energy = 0;
+    std::vector<TermReport> terms;
+    LinearBaseline linear;
+    std::vector<Image> sourceImages;  ///< per term source, from the target camera
+    std::string metric, optimizer;
+    int generations = 0;
+    long evaluations = 0;  ///< GA energy evaluations (the linear grid's are apart)
+    long linearEvaluations = 0;
+    double seconds = 0;        ///< whole edit, wall clock
+    double searchSeconds = 0;  ///< the optimizer alone
+    std::vector<double> bestPerGeneration, meanPerGeneration;
+    std::string stopReason;
+    std::size_t genomeSize = 0;
+    std::size_t cachedSamples = 0;
+};
+
+/// Runs the edit. Throws InputError for bad requests (a vote or alpha outside [0, 1], a blend
+/// without exactly two sources, a delete without a region, a mask of the wrong size or empty, a
+/// source with no edges inside its mask), Cancelled when onProgress returns false.
+EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
+                   const ProgressCallback& onProgress = {});
+
+}  // namespace tfs

@@ -1,0 +1,44 @@
+#pragma once
+// The fast path for many renders with one camera and a changing TF (the optimizer's case): every
+// ray's samples are cached once as (classification-grid index, shading terms); samples that no
+// candidate TF can make visible are dropped; each new TF then costs lookups and compositing only.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "tfs/render/renderer.h"
+
+namespace tfs {
+
+class RayCache {
+  public:
+    /// Casts every ray once. `support` (optional, one flag per classification-grid cell of
+    /// `domain`) marks the cells any future TF may give non-zero opacity; samples in other cells
+    /// are dropped. Without it, cells are kept unless the value lies outside the domain.
+    /// Throws InputError on a bad camera or size.
+    RayCache(const PreparedVolume& volume, const Camera& camera, const RenderSettings& settings,
+             const LutDomain& domain, const std::vector<std::uint8_t>* support = nullptr);
+    ~RayCache();
+    RayCache(RayCache&&) noexcept;
+    RayCache& operator=(RayCache&&) noexcept;
+
+    /// Renders with a LUT on the cache's domain (throws Error when the domain differs).
+    /// `threads` = 0 uses the settings' thread count; 1 renders on the calling thread (what
+    /// parallel callers such as the optimizer want).
+    [[nodiscard]] Image render(const Lut& lut, int threads = 0) const;
+    /// Builds the LUT from a TF on the cache's domain, then renders.
+    [[nodiscard]] Image render(const TransferFunction& tf, int threads = 0) const;
+
+    [[nodiscard]] const LutDomain& domain() const;
+    [[nodiscard]] std::size_t sampleCount() const;  ///< samples kept
+    [[nodiscard]] std::size_t bytes() const;        ///< memory held
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// The support of a set of TFs on a domain: a cell is set when any TF has opacity > 0 there.
+std::vector<std::uint8_t> opacitySupport(const std::vector<Lut>& luts);
+
+}  // namespace tfs

@@ -1,0 +1,53 @@
+#include "tfs/core/atomic_file.h"
+
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <system_error>
+
+#include "tfs/core/error.h"
+
+namespace tfs {
+
+void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
+    namespace fs = std::filesystem;
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw InputError(path.string(),
+                         "cannot write: folder '" + folder.string() + "' does not exist");
+    // A unique name in the same folder, so the final rename is atomic on one file system.
+    std::random_device rd;
+    const fs::path tmp =
+        folder / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(path.string(), "cannot write: folder is not writable");
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        out.flush();
+        if (!out) {
+            out.close();
+            fs::remove(tmp, ec);
+            throw InputError(path.string(), "write failed (disk full?)");
+        }
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw InputError(path.string(), "cannot replace the file: " + ec.message());
+    }
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path.string(), "file not found");
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path.string(), "is a folder, expected a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string(), "cannot be read (permissions?)");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+}  // namespace tfs

@@ -1,0 +1,71 @@
+#include "tfs/core/camera.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "tfs/core/error.h"
+
+namespace tfs {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+Vec rotate(const Vec& v, const Vec& axis, double degrees) {  // Rodrigues' formula
+    const double a = degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
+    const double d = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+    const Vec x{axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+                axis[0] * v[1] - axis[1] * v[0]};
+    return {v[0] * c + x[0] * s + axis[0] * d * (1 - c),
+            v[1] * c + x[1] * s + axis[1] * d * (1 - c),
+            v[2] * c + x[2] * s + axis[2] * d * (1 - c)};
+}
+
+Vec cross(const Vec& a, const Vec& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace
+
+CameraFrame makeFrame(const Camera& camera, const Vec& centre, double radius) {
+    if (!std::isfinite(camera.azimuth) || !std::isfinite(camera.elevation) ||
+        !std::isfinite(camera.roll))
+        throw InputError("camera angles must be finite numbers");
+    if (!(camera.zoom > 0.0) || !std::isfinite(camera.zoom))
+        throw InputError("camera zoom must be a positive number, got " +
+                         std::to_string(camera.zoom));
+    if (camera.projection == Projection::Perspective &&
+        !(camera.viewAngle > 0.0 && camera.viewAngle < 180.0))
+        throw InputError("camera view angle must lie in (0, 180) degrees");
+
+    // VTK's default camera: at +Z looking at the focal point, up +Y. Azimuth rotates the
+    // position about view-up; elevation about the right axis, carrying view-up with it.
+    Vec toEye{0, 0, 1}, up{0, 1, 0};
+    toEye = rotate(toEye, up, camera.azimuth);
+    const Vec right = cross(up, toEye);  // unit: up and toEye stay orthonormal
+    toEye = rotate(toEye, right, -camera.elevation);
+    up = rotate(up, right, -camera.elevation);
+    const Vec dir{-toEye[0], -toEye[1], -toEye[2]};
+    up = rotate(up, dir, -camera.roll);
+
+    CameraFrame f;
+    f.direction = dir;
+    f.up = up;
+    f.right = cross(dir, up);
+    f.projection = camera.projection;
+    if (camera.projection == Projection::Orthographic) {
+        f.halfHeight = radius / camera.zoom;
+        const double back = 2.0 * radius;  // the view plane sits outside the bounding sphere
+        f.position = {centre[0] + toEye[0] * back, centre[1] + toEye[1] * back,
+                      centre[2] + toEye[2] * back};
+    } else {
+        // VTK's ResetCamera distance, then Zoom() narrows the view angle.
+        const double half = camera.viewAngle * std::numbers::pi / 360.0;
+        const double distance = radius / std::sin(half);
+        f.halfHeight = std::tan(half) / camera.zoom;
+        f.position = {centre[0] + toEye[0] * distance, centre[1] + toEye[1] * distance,
+                      centre[2] + toEye[2] * distance};
+    }
+    return f;
+}
+
+}  // namespace tfs

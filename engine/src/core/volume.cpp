@@ -1,0 +1,100 @@
+#include "tfs/core/volume.h"
+
+#include <cmath>
+#include <limits>
+
+#include "tfs/core/error.h"
+
+namespace tfs {
+
+const char* toString(ScalarType type) {
+    switch (type) {
+        case ScalarType::UInt8:
+            return "uint8";
+        case ScalarType::Int8:
+            return "int8";
+        case ScalarType::UInt16:
+            return "uint16";
+        case ScalarType::Int16:
+            return "int16";
+        case ScalarType::UInt32:
+            return "uint32";
+        case ScalarType::Int32:
+            return "int32";
+        case ScalarType::Float32:
+            return "float32";
+        case ScalarType::Float64:
+            return "float64";
+    }
+    return "unknown";
+}
+
+ScalarType parseScalarType(const std::string& name) {
+    // NRRD allows several spellings of each type; accept the common ones.
+    if (name == "uint8" || name == "uchar" || name == "unsigned char" || name == "uint8_t")
+        return ScalarType::UInt8;
+    if (name == "int8" || name == "char" || name == "signed char" || name == "int8_t")
+        return ScalarType::Int8;
+    if (name == "uint16" || name == "ushort" || name == "unsigned short" || name == "uint16_t")
+        return ScalarType::UInt16;
+    if (name == "int16" || name == "short" || name == "signed short" || name == "int16_t")
+        return ScalarType::Int16;
+    if (name == "uint32" || name == "uint" || name == "unsigned int" || name == "uint32_t")
+        return ScalarType::UInt32;
+    if (name == "int32" || name == "int" || name == "signed int" || name == "int32_t")
+        return ScalarType::Int32;
+    if (name == "float32" || name == "float") return ScalarType::Float32;
+    if (name == "float64" || name == "double") return ScalarType::Float64;
+    throw InputError("unknown scalar type '" + name +
+                     "' (expected uint8, int8, uint16, int16, uint32, int32, float32, float64)");
+}
+
+std::size_t byteSize(ScalarType type) {
+    switch (type) {
+        case ScalarType::UInt8:
+        case ScalarType::Int8:
+            return 1;
+        case ScalarType::UInt16:
+        case ScalarType::Int16:
+            return 2;
+        case ScalarType::UInt32:
+        case ScalarType::Int32:
+        case ScalarType::Float32:
+            return 4;
+        case ScalarType::Float64:
+            return 8;
+    }
+    return 0;
+}
+
+std::array<float, 2> valueRange(const Volume& volume) {
+    if (volume.data.empty()) throw InputError(volume.source, "volume holds no voxels");
+    float lo = std::numeric_limits<float>::infinity();
+    float hi = -lo;
+    for (float v : volume.data) {
+        if (!std::isfinite(v))
+            throw InputError(volume.source, "volume holds NaN or infinite values");
+        lo = v < lo ? v : lo;
+        hi = v > hi ? v : hi;
+    }
+    return {lo, hi};
+}
+
+void validate(const Volume& volume) {
+    for (int d : volume.dims)
+        if (d < 1)
+            throw InputError(volume.source, "dimensions must be positive, got " +
+                                                std::to_string(volume.dims[0]) + "x" +
+                                                std::to_string(volume.dims[1]) + "x" +
+                                                std::to_string(volume.dims[2]));
+    for (double s : volume.spacing)
+        if (!(s > 0.0) || !std::isfinite(s))
+            throw InputError(volume.source, "voxel spacing must be positive and finite");
+    if (volume.data.size() != volume.voxelCount())
+        throw InputError(volume.source, "holds " + std::to_string(volume.data.size()) +
+                                            " voxels, dimensions need " +
+                                            std::to_string(volume.voxelCount()));
+    (void)valueRange(volume);
+}
+
+}  // namespace tfs

@@ -1,0 +1,135 @@
+#pragma once
+// Pieces shared by the direct and the cached render paths, so that both sample the same
+// positions, shade the same way and composite the same way.
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "tfs/core/camera.h"
+#include "tfs/render/renderer.h"
+
+namespace tfs {
+
+struct PreparedVolume::Impl {
+    Volume volume;
+    std::vector<std::array<float, 4>> voxels;  ///< value, gradient x, y, z (per mm)
+    float vmin = 0, vmax = 1, gmax = 1;
+    std::array<double, 3> centre{};
+    double radius = 1;
+};
+
+namespace render_detail {
+
+using Vec3 = std::array<double, 3>;
+
+/// One ray in voxel-index space: sample k sits at start + k * step (k < count).
+struct Ray {
+    std::array<float, 3> start{};
+    std::array<float, 3> step{};
+    std::array<float, 3> towardEye{};  ///< unit, world space (the headlight direction)
+    int count = 0;
+};
+
+/// Maps pixels to rays for one camera and image size.
+class RayGenerator {
+  public:
+    /// Throws InputError on a bad size or camera.
+    RayGenerator(const PreparedVolume::Impl& volume, const Camera& camera,
+                 const RenderSettings& settings);
+    [[nodiscard]] Ray ray(int x, int y) const;
+    [[nodiscard]] double stepLength() const { return step_; }  ///< mm
+
+  private:
+    CameraFrame frame_;
+    Vec3 origin_, spacing_, boxMax_;
+    double step_ = 1, pixel_ = 1;
+    int width_ = 1, height_ = 1;
+};
+
+/// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume.
+inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+    const int nx = v.volume.dims[0], ny = v.volume.dims[1], nz = v.volume.dims[2];
+    int i = static_cast<int>(p[0]), j = static_cast<int>(p[1]), k = static_cast<int>(p[2]);
+    i = i < 0 ? 0 : (i > nx - 2 ? nx - 2 : i);
+    j = j < 0 ? 0 : (j > ny - 2 ? ny - 2 : j);
+    k = k < 0 ? 0 : (k > nz - 2 ? nz - 2 : k);
+    const float fx = p[0] - i, fy = p[1] - j, fz = p[2] - k;
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
+    const std::array<float, 4>* c = v.voxels.data() + k * sz + j * sy + i;
+    std::array<float, 4> out;
+    for (int q = 0; q < 4; ++q) {
+        const float c00 = c[0][q] + fx * (c[sx][q] - c[0][q]);
+        const float c10 = c[sy][q] + fx * (c[sy + sx][q] - c[sy][q]);
+        const float c01 = c[sz][q] + fx * (c[sz + sx][q] - c[sz][q]);
+        const float c11 = c[sz + sy][q] + fx * (c[sz + sy + sx][q] - c[sz + sy][q]);
+        const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+        out[q] = c0 + fz * (c1 - c0);
+    }
+    return out;
+}
+
+/// Shading factors of one sample: colour' = diffuse * colour + specular (white).
+struct ShadeTerms {
+    float diffuse;
+    float specular;
+};
+
+/// Phong with a headlight (light and eye along `towardEye`), two-sided. Where the gradient is
+/// too weak to define a normal, fades to unshaded (ambient + diffuse), so homogeneous regions
+/// are neither black nor shiny.
+inline ShadeTerms shade(const Shading& s, const std::array<float, 4>& sample,
+                        const std::array<float, 3>& towardEye, float weakGradient) {
+    if (!s.enabled) return {1.0f, 0.0f};
+    const float g2 = sample[1] * sample[1] + sample[2] * sample[2] + sample[3] * sample[3];
+    const float g = std::sqrt(g2);
+    const float flat = s.ambient + s.diffuse;
+    if (g <= 1e-12f) return {flat, 0.0f};
+    float ndotl =
+        std::fabs(sample[1] * towardEye[0] + sample[2] * towardEye[1] + sample[3] * towardEye[2]) /
+        g;
+    ndotl = ndotl > 1.0f ? 1.0f : ndotl;
+    const float w = g >= weakGradient ? 1.0f : g / weakGradient;
+    const float phong = s.ambient + s.diffuse * ndotl;
+    return {w * phong + (1.0f - w) * flat, w * s.specular * std::pow(ndotl, s.specularPower)};
+}
+
+/// A LUT made ready for compositing: opacity corrected to the step, colour premultiplied.
+struct CompositeTable {
+    LutDomain domain;
+    std::vector<std::array<float, 4>> entries;  ///< (a r, a g, a b, a) per cell
+};
+CompositeTable makeCompositeTable(const Lut& lut, double stepLength, double unitDistance);
+
+/// Unit distance the TF's opacities refer to (settings value, or the smallest spacing).
+double unitDistance(const PreparedVolume::Impl& v, const RenderSettings& settings);
+/// Gradient magnitude under which normals fade out (a small share of the gradient range).
+inline float weakGradient(const PreparedVolume::Impl& v) { return 0.02f * v.gmax; }
+
+/// Front-to-back accumulation of one ray.
+struct Accumulator {
+    float r = 0, g = 0, b = 0, a = 0;
+    void add(const std::array<float, 4>& premultiplied, const ShadeTerms& t) {
+        const float w = 1.0f - a;
+        r += w * (t.diffuse * premultiplied[0] + t.specular * premultiplied[3]);
+        g += w * (t.diffuse * premultiplied[1] + t.specular * premultiplied[3]);
+        b += w * (t.diffuse * premultiplied[2] + t.specular * premultiplied[3]);
+        a += w * premultiplied[3];
+    }
+    void writeTo(std::uint8_t* px, const Rgb& background) const {
+        const float w = 1.0f - a;
+        const float c[3] = {r + w * background[0], g + w * background[1], b + w * background[2]};
+        for (int q = 0; q < 3; ++q) {
+            const float v = c[q] * 255.0f + 0.5f;
+            px[q] = static_cast<std::uint8_t>(v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v));
+        }
+    }
+};
+
+/// Image tiles (32 x 32) for the worker threads.
+struct Tile {
+    int x0, y0, x1, y1;
+};
+std::vector<Tile> makeTiles(int width, int height);
+
+}  // namespace render_detail
+}  // namespace tfs

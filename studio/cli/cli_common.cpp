@@ -1,0 +1,113 @@
+#include "cli_common.h"
+
+#include <sstream>
+#include <vector>
+
+#include "tfs/core/error.h"
+
+namespace tfs::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
+    return parts;
+}
+
+double toNumber(const std::string& text, const std::string& what) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError(what + ": '" + text + "' is not a number");
+}
+
+}  // namespace
+
+void RawOptions::add(CLI::App& app) {
+    app.add_option("--raw-dims", dims, "Read the file as headerless raw data of size X,Y,Z");
+    app.add_option("--raw-type", type, "Raw voxel type: uint8, int16, uint16, float32, ...");
+    app.add_option("--raw-endian", endian, "Raw byte order: little or big");
+    app.add_option("--raw-spacing", spacing, "Raw voxel spacing in mm: X,Y,Z");
+    app.add_option("--raw-header", header, "Bytes to skip at the start of the raw file");
+}
+
+std::optional<RawLayout> RawOptions::layout() const {
+    if (dims.empty()) return std::nullopt;
+    RawLayout l;
+    const auto d = split(dims, ',');
+    const auto s = split(spacing, ',');
+    if (d.size() != 3) throw InputError("--raw-dims needs X,Y,Z, got '" + dims + "'");
+    if (s.size() != 3) throw InputError("--raw-spacing needs X,Y,Z, got '" + spacing + "'");
+    for (int q = 0; q < 3; ++q) {
+        const double v = toNumber(d[q], "--raw-dims");
+        if (v < 1 || v != static_cast<int>(v))
+            throw InputError("--raw-dims: each size must be a positive whole number");
+        l.dims[q] = static_cast<int>(v);
+        l.spacing[q] = toNumber(s[q], "--raw-spacing");
+        if (!(l.spacing[q] > 0)) throw InputError("--raw-spacing: each value must be positive");
+    }
+    l.type = parseScalarType(type);
+    if (endian != "little" && endian != "big")
+        throw InputError("--raw-endian must be 'little' or 'big', got '" + endian + "'");
+    l.bigEndian = endian == "big";
+    l.headerBytes = header;
+    return l;
+}
+
+void CameraOptions::add(CLI::App& app) {
+    app.add_option("--azimuth", camera.azimuth, "Degrees about the view-up axis (VTK convention)");
+    app.add_option("--elevation", camera.elevation, "Degrees about the camera's right axis");
+    app.add_option("--roll", camera.roll, "Degrees about the view direction");
+    app.add_option("--zoom", camera.zoom, "Magnification; 1 fits the volume");
+    app.add_flag("--perspective", perspective, "Perspective instead of orthographic projection");
+    app.add_option("--view-angle", camera.viewAngle, "Perspective view angle in degrees");
+}
+
+Camera CameraOptions::get() const {
+    Camera c = camera;
+    c.projection = perspective ? Projection::Perspective : Projection::Orthographic;
+    return c;
+}
+
+std::pair<int, int> parseSize(const std::string& text) {
+    const auto x = text.find('x');
+    auto whole = [&](const std::string& part) {
+        const double v = toNumber(part, "--size");
+        if (v < 1 || v > 16384 || v != static_cast<int>(v))
+            throw InputError("--size: '" + text + "' must be N or WxH with 1 <= N <= 16384");
+        return static_cast<int>(v);
+    };
+    if (x == std::string::npos) {
+        const int n = whole(text);
+        return {n, n};
+    }
+    return {whole(text.substr(0, x)), whole(text.substr(x + 1))};
+}
+
+Rgb parseColor(const std::string& text) {
+    if (!text.empty() && text[0] == '#' && text.size() == 7) {
+        Rgb c;
+        for (int q = 0; q < 3; ++q) {
+            try {
+                c[q] = std::stoi(text.substr(1 + 2 * q, 2), nullptr, 16) / 255.0f;
+            } catch (const std::exception&) {
+                throw InputError("--background: '" + text + "' is not a #rrggbb colour");
+            }
+        }
+        return c;
+    }
+    const auto parts = split(text, ',');
+    if (parts.size() != 3) throw InputError("--background needs r,g,b (0..1) or #rrggbb");
+    Rgb c;
+    for (int q = 0; q < 3; ++q) {
+        c[q] = static_cast<float>(toNumber(parts[q], "--background"));
+        if (c[q] < 0 || c[q] > 1) throw InputError("--background: components must lie in 0..1");
+    }
+    return c;
+}
+
+}  // namespace tfs::cli

@@ -1,0 +1,41 @@
+#pragma once
+// Options shared by several subcommands, and the conversion of parsed text into engine types.
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "tfs/core/camera.h"
+#include "tfs/core/mask_ops.h"
+#include "tfs/io/volume_io.h"
+#include "tfs/render/renderer.h"
+
+namespace tfs::cli {
+
+/// Flags for headerless raw volumes (--raw-dims etc.).
+struct RawOptions {
+    std::string dims, type = "uint8", endian = "little", spacing = "1,1,1";
+    std::size_t header = 0;
+    void add(CLI::App& app);
+    /// The layout when --raw-dims was given. Throws InputError on malformed values.
+    [[nodiscard]] std::optional<RawLayout> layout() const;
+};
+
+struct CameraOptions {
+    Camera camera;
+    bool perspective = false;
+    void add(CLI::App& app);
+    [[nodiscard]] Camera get() const;
+};
+
+/// Parses "256" (square) or "WxH". Throws InputError.
+std::pair<int, int> parseSize(const std::string& text);
+/// Parses "r,g,b" in 0..1 or "#rrggbb". Throws InputError.
+Rgb parseColor(const std::string& text);
+
+/// Registers each subcommand; main() dispatches.
+void addInfoCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addEditCommand(CLI::App& app);
+void addSimilarityCommand(CLI::App& app);
+
+}  // namespace tfs::cli

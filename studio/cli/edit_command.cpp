@@ -1,0 +1,111 @@
+// `tfstudio-cli edit SPEC.json -o OUTDIR [--seed N] [--size 256] [--compare-linear]`.
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_common.h"
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+#include "tfs/edit/edit_report.h"
+#include "tfs/edit/edit_spec.h"
+#include "tfs/tf/tf_io.h"
+
+namespace tfs::cli {
+namespace {
+
+struct EditArgs {
+    std::string spec, outDir, metric, optimizer;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> size, generations, population, threads;
+    int finalSize = 512;
+    bool compareLinear = false, quiet = false;
+};
+
+void prepareOutDir(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw InputError(dir.string(), "cannot create the output folder (" + ec.message() + ")");
+}
+
+void run(const EditArgs& a) {
+    EditSpec spec = loadEditSpec(a.spec);
+    EditRequest& req = spec.request;
+    if (a.size) {
+        if (*a.size < 16 || *a.size > 4096) throw InputError("--size must lie in 16..4096");
+        // Masks were scaled to the spec's size; re-read at the new size by scaling again.
+        for (auto& op : req.operations)
+            for (auto& s : op.sources)
+                if (s.mask) s.mask = resizeMask(*s.mask, *a.size, *a.size);
+        req.render.width = req.render.height = *a.size;
+    }
+    if (a.seed) req.optimizerSettings.seed = *a.seed;
+    if (a.generations) req.optimizerSettings.maxGenerations = *a.generations;
+    if (a.population) req.optimizerSettings.population = *a.population;
+    if (a.threads) req.optimizerSettings.threads = *a.threads, req.render.threads = *a.threads;
+    if (!a.metric.empty()) req.metric = a.metric;
+    if (!a.optimizer.empty()) req.optimizer = a.optimizer;
+    const std::filesystem::path out = a.outDir;
+    prepareOutDir(out);
+
+    const PreparedVolume volume(loadVolume(spec.volume));
+    const EditResult r = runEdit(volume, req, [&](const Progress& p) {
+        if (!a.quiet)
+            std::fprintf(stderr, "\rgeneration %3d  best energy %.4f  mean %.4f  evaluations %ld ",
+                         p.generation, p.bestEnergy, p.meanEnergy, p.evaluations);
+        return true;
+    });
+    if (!a.quiet) std::fprintf(stderr, "\n");
+
+    saveTransferFunction(out / "target.tf.json", r.tf);
+    RenderSettings finalSettings = req.render;
+    finalSettings.width = finalSettings.height = a.finalSize;
+    writePng(out / "target.png", render(volume, r.tf, req.camera, finalSettings));
+    writePng(out / "target-edit-size.png", r.image);
+    for (std::size_t i = 0; i < r.sourceImages.size(); ++i)
+        if (r.terms[i].role != "keep")
+            writePng(out / ("source" + std::to_string(i) + ".png"), r.sourceImages[i]);
+    if (a.compareLinear) {
+        saveTransferFunction(out / "linear.tf.json", r.linear.tf);
+        writePng(out / "linear.png", render(volume, r.linear.tf, req.camera, finalSettings));
+        std::vector<const Image*> row;
+        for (std::size_t i = 0; i < r.sourceImages.size(); ++i)
+            if (r.terms[i].role != "keep") row.push_back(&r.sourceImages[i]);
+        row.push_back(&r.linear.image);
+        row.push_back(&r.image);
+        writePng(out / "comparison.png", sideBySide(row));
+    }
+    writeFileAtomic(out / "report.json", editReportJson(req, r));
+    std::printf(
+        "energy %.4f (best linear combination %.4f), %d generations, %ld evaluations, "
+        "%.2f s\n",
+        r.energy, r.linear.energy, r.generations, r.evaluations, r.seconds);
+    for (const auto& t : r.terms)
+        std::printf("  %-7s %-24s %-6s target %.2f  S %.3f  (floor %.3f)\n",
+                    toString(req.operations[t.operation].op), t.label.c_str(), t.role.c_str(),
+                    t.target, t.similarity, t.floor);
+    std::printf("wrote %s\n", out.string().c_str());
+}
+
+}  // namespace
+
+void addEditCommand(CLI::App& app) {
+    auto args = std::make_shared<EditArgs>();
+    CLI::App* sub = app.add_subcommand("edit", "Run a fuse/blend/delete edit and search its TF");
+    sub->add_option("spec", args->spec, "Edit spec (JSON, see docs/formats.md)")->required();
+    sub->add_option("-o,--output", args->outDir, "Output folder")->required();
+    sub->add_option("--seed", args->seed, "Random seed (same seed, same result)");
+    sub->add_option("--size", args->size, "Optimisation image size (square), overrides the spec");
+    sub->add_option("--final-size", args->finalSize, "Size of target.png (default 512)");
+    sub->add_option("--generations", args->generations, "Generation limit");
+    sub->add_option("--population", args->population, "Population size");
+    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+    sub->add_option("--metric", args->metric,
+                    "Similarity metric: contour, contour-paper, ssim, hybrid");
+    sub->add_option("--optimizer", args->optimizer, "ga (default) or cmaes");
+    sub->add_flag("--compare-linear", args->compareLinear,
+                  "Also write the best linear TF combination and a side-by-side comparison");
+    sub->add_flag("-q,--quiet", args->quiet, "No progress lines");
+    sub->callback([args] { run(*args); });
+}
+
+}  // namespace tfs::cli

@@ -1,0 +1,70 @@
+// `tfstudio-cli render VOLUME --tf TF.json [camera] [--size 256|WxH] -o OUT.png`.
+#include <chrono>
+#include <cstdio>
+
+#include "cli_common.h"
+#include "tfs/core/error.h"
+#include "tfs/render/ray_cache.h"
+#include "tfs/tf/tf_io.h"
+
+namespace tfs::cli {
+namespace {
+
+struct RenderArgs {
+    std::string volume, tf, output, size = "512", background = "0,0,0";
+    bool cached = false, noShading = false;
+    double samples = 2.0;
+    int threads = 0;
+    RawOptions raw;
+    CameraOptions camera;
+};
+
+void run(const RenderArgs& a) {
+    const auto [w, h] = parseSize(a.size);
+    RenderSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.samplesPerVoxel = a.samples;
+    settings.threads = a.threads;
+    settings.background = parseColor(a.background);
+    settings.shading.enabled = !a.noShading;
+    const Camera camera = a.camera.get();
+    // Read everything and check the output folder before the (long) render.
+    const TransferFunction tf = loadTransferFunction(a.tf);
+    const Volume volume = loadVolume(a.volume, a.raw.layout());
+    const auto start = std::chrono::steady_clock::now();
+    const PreparedVolume prepared(volume);
+    Image image;
+    if (a.cached) {
+        const RayCache cache(prepared, camera, settings, prepared.lutDomain(settings, is2D(tf)));
+        image = cache.render(tf);
+    } else {
+        image = render(prepared, tf, camera, settings);
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    writePng(a.output, image);
+    std::printf("wrote %s (%dx%d, %.0f ms)\n", a.output.c_str(), w, h, ms);
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* sub = app.add_subcommand("render", "Render a volume with a transfer function to PNG");
+    sub->add_option("volume", args->volume, "Volume file or DICOM folder")->required();
+    sub->add_option("--tf", args->tf, "Transfer function (ParaView preset JSON)")->required();
+    sub->add_option("-o,--output", args->output, "Output PNG")->required();
+    sub->add_option("--size", args->size, "Image size: N or WxH (default 512)");
+    sub->add_option("--background", args->background, "Background r,g,b in 0..1 or #rrggbb");
+    sub->add_option("--samples-per-voxel", args->samples, "Ray samples per voxel (default 2)");
+    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+    sub->add_flag("--cached", args->cached,
+                  "Use the cached fast path (same image within tolerance)");
+    sub->add_flag("--no-shading", args->noShading, "Turn gradient shading off");
+    args->camera.add(*sub);
+    args->raw.add(*sub);
+    sub->callback([args] { run(*args); });
+}
+
+}  // namespace tfs::cli

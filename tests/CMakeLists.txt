@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+add_library(tfs_test_support STATIC support/phantoms.cpp support/test_paths.cpp)
+target_include_directories(tfs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(tfs_test_support PUBLIC tfs_core GTest::gtest)
+
+tfs_add_test_suite(core tfs_core)
+tfs_add_test_suite(tf tfs_tf)
+tfs_add_test_suite(io tfs_io)
+if(TARGET tfs_io_tests)
+    # The io tests write NIfTI/VTI files through VTK's writers and gzip data through zlib.
+    target_link_libraries(tfs_io_tests PRIVATE ${VTK_LIBRARIES} ZLIB::ZLIB)
+endif()
+tfs_add_test_suite(render tfs_render tfs_tf)
+tfs_add_test_suite(similarity tfs_similarity)
+tfs_add_test_suite(optimize tfs_optimize)
+tfs_add_test_suite(edit tfs_edit)
+
+# End-to-end tests of the command-line tool (exit codes, messages, outputs).
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+if(cli_tests)
+    add_executable(tfs_cli_tests ${cli_tests})
+    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_test_support GTest::gtest_main)
+    target_compile_definitions(tfs_cli_tests PRIVATE TFS_CLI_PATH="$<TARGET_FILE:tfstudio-cli>")
+    add_dependencies(tfs_cli_tests tfstudio-cli)
+    gtest_discover_tests(tfs_cli_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+        PROPERTIES ENVIRONMENT "TFS_SOURCE_DIR=${PROJECT_SOURCE_DIR}\;TFS_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endif()

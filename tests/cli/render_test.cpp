@@ -1,0 +1,169 @@
+// `tfstudio-cli render`: image size, content, the cached path, and the bad-input contract for
+// volumes, TF files and output paths.
+#include "cli_harness.h"
+
+namespace tfs::test {
+namespace {
+
+using RenderTest = CliTest;
+
+// Pixels that differ from `bg` in any channel.
+std::size_t nonBackground(const Image& img, std::uint8_t bg = 0) {
+    std::size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const auto* p = img.pixel(x, y);
+            n += p[0] != bg || p[1] != bg || p[2] != bg;
+        }
+    return n;
+}
+
+TEST_F(RenderTest, SquareSize) {
+    const auto out = dir_ / "out.png";
+    const RunResult r = run("render " + quote(sphere()) + " --tf " +
+                            quote(tf("a.json", kInteriorTf)) + " --size 64 -o " + quote(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("out.png"), std::string::npos) << r.out;
+    const Image img = readPng(out);
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 64);
+    // The sphere (radius 0.3 n, an ellipsoid of 10.8 x 7.2 x 14.4 mm) projects to a few percent
+    // of the view when the view fits the volume's 62 mm diagonal; the corner is empty space and
+    // shows the black background.
+    EXPECT_GT(nonBackground(img), 64u * 64u / 50u);
+    EXPECT_LT(nonBackground(img), 64u * 64u / 2u);
+    const auto* corner = img.pixel(0, 0);
+    EXPECT_EQ(corner[0] + corner[1] + corner[2], 0);
+    EXPECT_TRUE(tempLeftovers(dir_).empty());
+}
+
+TEST_F(RenderTest, WidthByHeightAndBackground) {
+    const auto out = dir_ / "wide.png";
+    const RunResult r =
+        run("render " + quote(sphere()) + " --tf " + quote(tf("a.json", kInteriorTf)) +
+            " --size 80x48 --background '#ffffff' -o " + quote(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Image img = readPng(out);
+    EXPECT_EQ(img.width, 80);
+    EXPECT_EQ(img.height, 48);
+    EXPECT_GT(nonBackground(img, 255), 80u * 48u / 50u);
+    const auto* corner = img.pixel(79, 47);
+    EXPECT_EQ(corner[0] + corner[1] + corner[2], 3 * 255);
+}
+
+TEST_F(RenderTest, CachedPathMatchesDirect) {
+    const auto volume = sphere();
+    const auto tfPath = tf("b.json", kEdgeTf);
+    const std::string common = "render " + quote(volume) + " --tf " + quote(tfPath) +
+                               " --size 64 --azimuth 30 --elevation 20 -o ";
+    const RunResult direct = run(common + quote(dir_ / "direct.png"));
+    const RunResult cached = run(common + quote(dir_ / "cached.png") + " --cached");
+    ASSERT_EQ(direct.exitCode, 0) << direct.err;
+    ASSERT_EQ(cached.exitCode, 0) << cached.err;
+    const Image a = readPng(dir_ / "direct.png");
+    const Image b = readPng(dir_ / "cached.png");
+    ASSERT_GT(nonBackground(a), 64u * 64u / 50u);
+    EXPECT_LT(compareImages(a, b).meanAbs, 1.0);
+}
+
+TEST_F(RenderTest, MissingVolumeWritesNothing) {
+    const auto out = dir_ / "out.png";
+    const auto volume = dir_ / "absent.nrrd";
+    expectBadInput(run("render " + quote(volume) + " --tf " + quote(tf("a.json", kInteriorTf)) +
+                       " --size 32 -o " + quote(out)),
+                   volume.string(), out);
+}
+
+TEST_F(RenderTest, TruncatedVolumeWritesNothing) {
+    const auto header = sphere();
+    fs::resize_file(dir_ / "sphere.raw", 4000);
+    const auto out = dir_ / "out.png";
+    expectBadInput(run("render " + quote(header) + " --tf " + quote(tf("a.json", kInteriorTf)) +
+                       " --size 32 -o " + quote(out)),
+                   "sphere.raw", out);
+}
+
+struct BadTf {
+    const char* name;
+    const char* json;
+};
+
+TEST_F(RenderTest, BadTfFilesWriteNothing) {
+    const BadTf cases[] = {
+        {"not-json.json", R"([{"RGBPoints": [0, 1, 0, 0, )"},
+        {"nan-literal.json", R"([{"RGBPoints": [0, 1, 0, 0, NaN, 1, 1, 1]}])"},
+        {"nan-string.json", R"([{"RGBPoints": [0, 1, 0, 0, "NaN", 1, 1, 1]}])"},
+        {"unsorted-rgb.json", R"([{"RGBPoints": [500, 1, 0, 0, 100, 1, 1, 1]}])"},
+        {"unsorted-opacity.json",
+         R"([{"RGBPoints": [0, 1, 0, 0, 1000, 1, 1, 1], "Points": [800, 0, 0.5, 0, 200, 1, 0.5, 0]}])"},
+        {"colour-range.json", R"([{"RGBPoints": [0, 1.5, 0, 0]}])"},
+        {"not-a-preset.json", R"({"colors": [1, 2, 3]})"},
+    };
+    const auto volume = sphere();
+    const auto out = dir_ / "out.png";
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        const auto path = tf(c.name, c.json);
+        expectBadInput(
+            run("render " + quote(volume) + " --tf " + quote(path) + " --size 32 -o " + quote(out)),
+            path.string(), out);
+    }
+    const auto missing = dir_ / "missing-tf.json";
+    expectBadInput(
+        run("render " + quote(volume) + " --tf " + quote(missing) + " --size 32 -o " + quote(out)),
+        missing.string(), out);
+}
+
+TEST_F(RenderTest, FailedRenderKeepsAnEarlierOutput) {
+    const auto out = dir_ / "out.png";
+    writeText(out, "earlier result");
+    const auto bad = tf("bad.json", "[{");
+    expectBadInput(
+        run("render " + quote(sphere()) + " --tf " + quote(bad) + " --size 32 -o " + quote(out)),
+        bad.string());
+    EXPECT_EQ(readText(out), "earlier result");
+}
+
+TEST_F(RenderTest, UnwritableOutput) {
+    const auto volume = sphere();
+    const auto tfPath = tf("a.json", kInteriorTf);
+    const std::string common = "render " + quote(volume) + " --tf " + quote(tfPath) + " --size 32 ";
+    // A folder that does not exist, and a "folder" that is a regular file. (chmod cannot make a
+    // folder unwritable for root, so neither relies on permissions.)
+    const auto missingFolder = dir_ / "no-such-folder" / "out.png";
+    expectBadInput(run(common + "-o " + quote(missingFolder)), missingFolder.string(),
+                   missingFolder);
+    writeText(dir_ / "plain-file", "x");
+    const auto underFile = dir_ / "plain-file" / "out.png";
+    expectBadInput(run(common + "-o " + quote(underFile)), underFile.string());
+}
+
+TEST_F(RenderTest, OutputIsAnExistingFolder) {
+    // The final rename fails; the temporary must be cleaned up and the message give the reason.
+    fs::create_directories(dir_ / "taken.png");
+    const RunResult r =
+        run("render " + quote(sphere()) + " --tf " + quote(tf("a.json", kInteriorTf)) +
+            " --size 32 -o " + quote(dir_ / "taken.png"));
+    expectBadInput(r, (dir_ / "taken.png").string());
+    EXPECT_EQ(r.err.find("Success"), std::string::npos) << "reason lost: " << r.err;
+    EXPECT_TRUE(fs::is_directory(dir_ / "taken.png"));
+    EXPECT_TRUE(tempLeftovers(dir_).empty());
+}
+
+TEST_F(RenderTest, BadSizeAndBackground) {
+    const auto out = dir_ / "out.png";
+    const std::string common = "render " + quote(sphere()) + " --tf " +
+                               quote(tf("a.json", kInteriorTf)) + " -o " + quote(out) + " ";
+    for (const char* size : {"0", "abc", "64x", "16385", "12.5"}) {
+        SCOPED_TRACE(size);
+        expectBadInput(run(common + "--size " + quote(std::string(size))), "--size", out);
+    }
+    for (const char* bg : {"1,1", "2,0,0", "#zzzzzz"}) {
+        SCOPED_TRACE(bg);
+        expectBadInput(run(common + "--size 32 --background " + quote(std::string(bg))),
+                       "--background", out);
+    }
+}
+
+}  // namespace
+}  // namespace tfs::test

@@ -1,0 +1,81 @@
+#include "tfs/edit/edit_spec.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+
+namespace tfs {
+namespace {
+
+class EditSpecTest : public ::testing::Test {
+  protected:
+    std::filesystem::path dir = test::scratchDir();
+    void SetUp() override {
+        const std::string tf =
+            R"([{"Name":"a","ColorSpace":"RGB","RGBPoints":[0,1,1,1,10,1,1,1],"Points":[0,0,0.5,0,10,1,0.5,0]}])";
+        writeFileAtomic(dir / "a.json", tf);
+        writeFileAtomic(dir / "b.json", tf);
+        Mask m(512, 512, 0);
+        for (int y = 100; y < 200; ++y)
+            for (int x = 50; x < 150; ++x) m.values[y * 512 + x] = 255;
+        writePng(dir / "m512.png", m);
+    }
+    EditSpec parse(const std::string& ops, const std::string& extra = "") {
+        return parseEditSpec(
+            R"({"volume": "v.nhdr", "size": 256, "operations": [)" + ops + "]" + extra + "}", dir,
+            "spec.json");
+    }
+    void expectError(const std::string& ops, const std::string& needle,
+                     const std::string& extra = "") {
+        try {
+            parse(ops, extra);
+            FAIL() << "expected InputError for " << ops;
+        } catch (const InputError& e) {
+            const std::string msg = e.what();
+            EXPECT_EQ(msg.rfind("spec.json", 0) == 0 || msg.find(needle) != std::string::npos, true)
+                << msg;
+            EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+            EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+        }
+    }
+};
+
+TEST_F(EditSpecTest, ReadsTheIssueFormWithRelativePaths) {
+    const auto spec = parse(
+        R"({"op":"fuse","sources":[{"tf":"a.json","vote":0.7,"rect":[10,20,30,40]},{"tf":"b.json","vote":0.3,"mask":"m512.png"}]},
+           {"op":"blend","sources":[{"tf":"a.json","alpha":0.5},{"tf":"b.json","alpha":0.5}]},
+           {"op":"delete","tf":"a.json","remove_rect":[0,0,100,100]})",
+        R"(, "camera": {"azimuth": 30, "elevation": 15, "zoom": 1.5}, "ga": {"population": 20, "seed": 9})");
+    EXPECT_EQ(spec.volume, dir / "v.nhdr");
+    const auto& req = spec.request;
+    ASSERT_EQ(req.operations.size(), 3u);
+    EXPECT_EQ(req.operations[0].sources[0].weight, 0.7);
+    EXPECT_EQ(req.operations[0].sources[0].mask->count(), 30u * 40u);
+    // The 100 x 100 selection of the 512 px mask covers 50 x 50 pixels at 256.
+    EXPECT_EQ(req.operations[0].sources[1].mask->count(), 50u * 50u);
+    EXPECT_EQ(req.operations[1].op, EditOp::Blend);
+    EXPECT_EQ(req.operations[2].op, EditOp::Delete);
+    EXPECT_EQ(req.camera.azimuth, 30);
+    EXPECT_EQ(req.optimizerSettings.population, 20);
+    EXPECT_EQ(req.optimizerSettings.seed, 9u);
+}
+
+TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json","vote":1.5}]})", "vote");
+    expectError(
+        R"({"op":"blend","sources":[{"tf":"a.json","alpha":-0.1},{"tf":"b.json","alpha":0.5}]})",
+        "alpha");
+    expectError(R"({"op":"smear","sources":[]})", "unknown op 'smear'");
+    expectError(R"({"op":"fuse","sources":[{"tf":"missing.json"}]})", "missing.json");
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json","vot":1}]})", "unknown key 'vot'");
+    expectError(R"({"op":"delete","tf":"a.json"})", "remove_mask");
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json","mask":"nope.png"}]})", "nope.png");
+    expectError(R"({"op":"blend","sources":[{"tf":"a.json","alpha":0.5}]})", "two sources");
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})", "tf_kind", R"(, "tf_kind": "2d")");
+    EXPECT_THROW(parseEditSpec("{not json", dir, "spec.json"), InputError);
+}
+
+}  // namespace
+}  // namespace tfs

@@ -1,0 +1,169 @@
+// Known-answer edits on a synthetic phantom whose features are reachable one by one.
+#include "tfs/edit/edit.h"
+
+#include <gtest/gtest.h>
+
+#include "phantoms.h"
+#include "test_paths.h"
+#include "tfs/core/error.h"
+#include "tfs/core/mask_ops.h"
+
+namespace tfs {
+namespace {
+
+TransferFunction1D band(double lo, double hi, double alpha, Rgb rgb) {
+    TransferFunction1D tf;
+    tf.color = {{lo, rgb}, {hi, rgb}};
+    tf.opacity = {{lo, 0.0}, {lo + 50, alpha}, {hi - 50, alpha}, {hi, 0.0}};
+    return tf;
+}
+
+const TransferFunction1D kA = band(300, 900, 0.9, {1.0f, 0.6f, 0.4f});
+const TransferFunction1D kB = band(1100, 1700, 0.9, {0.7f, 0.8f, 1.0f});
+
+TransferFunction1D both() {
+    TransferFunction1D tf = kA;
+    for (auto p : kB.opacity) tf.opacity.push_back(p);
+    for (auto p : kB.color) tf.color.push_back(p);
+    return tf;
+}
+
+// Keeps what an edit saw and made beside the test's scratch folder, to look at when one fails.
+void keepImages(const EditResult& res) {
+    const auto dir = test::scratchDir();
+    for (std::size_t i = 0; i < res.sourceImages.size(); ++i)
+        writePng(dir / ("source" + std::to_string(i) + ".png"), res.sourceImages[i]);
+    writePng(dir / "linear.png", res.linear.image);
+    writePng(dir / "target.png", res.image);
+}
+
+class EditTest : public ::testing::Test {
+  protected:
+    PreparedVolume volume{test::sphereRows(64)};
+    EditRequest request() const {
+        EditRequest r;
+        r.render.width = r.render.height = 128;
+        r.optimizerSettings.seed = 7;
+        r.optimizerSettings.maxGenerations = 40;
+        return r;
+    }
+    static EditSource source(const std::string& label, const TransferFunction1D& tf, double w) {
+        EditSource s;
+        s.label = label;
+        s.tf = tf;
+        s.weight = w;
+        return s;
+    }
+};
+
+TEST_F(EditTest, FusingTwoMaterialsShowsBoth) {
+    EditRequest r = request();
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.0), source("B", kB, 1.0)}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    ASSERT_EQ(res.terms.size(), 2u);
+    EXPECT_GE(res.terms[0].similarity, 0.9);
+    EXPECT_GE(res.terms[1].similarity, 0.9);
+    EXPECT_LE(res.energy, res.linear.energy + 1e-12);
+}
+
+TEST_F(EditTest, FusingTwoDTransferFunctionsSearchesWidgetOpacities) {
+    auto widgetTf = [](double value, Rgb rgb) {
+        TransferFunction2D tf;
+        TriangleWidget w;
+        w.value = value;
+        w.width = 700;
+        w.baseWidth = 400;
+        w.height = 2000;  // the phantom's gradients stay below this: the whole band counts
+        w.rgb = rgb;
+        w.maxOpacity = 0.9;
+        tf.widgets.push_back(w);
+        return tf;
+    };
+    EditRequest r = request();
+    EditSource a, b;
+    a.label = "A";
+    a.tf = widgetTf(600, {1.0f, 0.6f, 0.4f});
+    b.label = "B";
+    b.tf = widgetTf(1400, {0.7f, 0.8f, 1.0f});
+    r.operations.push_back({EditOp::Fuse, {a, b}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    EXPECT_EQ(res.genomeSize, 2u);
+    EXPECT_GE(res.terms[0].similarity, 0.9);
+    EXPECT_GE(res.terms[1].similarity, 0.9);
+}
+
+TEST_F(EditTest, DeletingARegionRemovesItAndKeepsTheRest) {
+    EditRequest r = request();
+    EditSource s = source("A+B", both(), 1.0);
+    s.mask = rectangleMask(128, 128, {0, 0, 128, 64});  // the upper row: material A
+    r.operations.push_back({EditOp::Delete, {s}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    ASSERT_EQ(res.terms.size(), 2u);
+    EXPECT_EQ(res.terms[0].role, "remove");
+    EXPECT_LE(res.terms[0].similarity, 0.15);
+    EXPECT_GE(res.terms[1].similarity, 0.85);
+}
+
+TEST_F(EditTest, BlendingHalfAndHalfLandsNearHalfAndHalf) {
+    EditRequest r = request();
+    r.operations.push_back({EditOp::Blend, {source("A", kA, 0.5), source("B", kB, 0.5)}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    EXPECT_NEAR(res.terms[0].similarity, 0.5, 0.2);
+    EXPECT_NEAR(res.terms[1].similarity, 0.5, 0.2);
+}
+
+TEST_F(EditTest, SameSeedGivesTheSameResult) {
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 8;
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 0.7), source("B", kB, 0.3)}});
+    const EditResult a = runEdit(volume, r);
+    r.optimizerSettings.threads = 1;
+    const EditResult b = runEdit(volume, r);
+    EXPECT_EQ(a.energy, b.energy);
+    EXPECT_EQ(a.image.rgb, b.image.rgb);
+}
+
+TEST_F(EditTest, ReportsFloorsAndCrossSimilarities) {
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 2;
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.0), source("B", kB, 1.0)}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    EXPECT_EQ(res.terms[0].floor, 0.0);  // contour: a blank image matches no edge
+    ASSERT_EQ(res.terms[0].cross.size(), 2u);
+    EXPECT_DOUBLE_EQ(res.terms[0].cross[0], 1.0);  // itself
+    EXPECT_LT(res.terms[0].cross[1], 0.5);
+}
+
+TEST_F(EditTest, BadVotesAndMasksAreRejected) {
+    EditRequest r = request();
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.5)}});
+    EXPECT_THROW(runEdit(volume, r), InputError);
+    r.operations[0].sources[0].weight = 0.5;
+    r.operations[0].sources[0].mask = Mask(64, 64, 255);  // wrong size
+    EXPECT_THROW(runEdit(volume, r), InputError);
+    r.operations[0].sources[0].mask = Mask(128, 128, 0);  // empty
+    EXPECT_THROW(runEdit(volume, r), InputError);
+    r.operations[0] = {EditOp::Blend, {source("A", kA, 0.5)}};
+    EXPECT_THROW(runEdit(volume, r), InputError);
+}
+
+TEST_F(EditTest, SourceWithoutEdgesInItsMaskIsAnError) {
+    EditRequest r = request();
+    EditSource s = source("A", kA, 1.0);
+    s.mask = rectangleMask(128, 128, {0, 0, 8, 8});  // an empty corner
+    r.operations.push_back({EditOp::Fuse, {s}});
+    try {
+        runEdit(volume, r);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no edges"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace tfs

@@ -1,0 +1,97 @@
+// The cached fast path must reproduce the direct path within a stated tolerance.
+#include "tfs/render/ray_cache.h"
+
+#include <gtest/gtest.h>
+
+#include "phantoms.h"
+#include "render_helpers.h"
+#include "tfs/core/error.h"
+#include "tfs/tf/lut.h"
+
+namespace tfs {
+namespace {
+
+// Stated tolerance between the paths: mean absolute difference under 0.5 of 255 and no pixel
+// off by more than 12 (nearest vs interpolated value bins; 16-bit shading terms).
+constexpr double kMeanTol = 0.5;
+constexpr int kMaxTol = 12;
+
+TransferFunction2D boneWidgetTf() {
+    TransferFunction2D tf;
+    TriangleWidget w;
+    w.value = 1500;
+    w.width = 1200;
+    w.height = 400;
+    w.baseWidth = 300;
+    w.rgb = {1.0f, 0.9f, 0.8f};
+    w.maxOpacity = 0.8;
+    tf.widgets.push_back(w);
+    w.value = 500;
+    w.width = 500;
+    w.baseWidth = 150;
+    w.rgb = {0.9f, 0.5f, 0.4f};
+    w.maxOpacity = 0.15;
+    tf.widgets.push_back(w);
+    return tf;
+}
+
+class RayCacheTest : public ::testing::Test {
+  protected:
+    PreparedVolume vol{test::nestedShellCore(48)};
+    RenderSettings settings = [] {
+        RenderSettings s;
+        s.width = s.height = 96;
+        return s;
+    }();
+};
+
+TEST_F(RayCacheTest, MatchesDirectPathFor1DTransferFunctions) {
+    Camera c;
+    c.azimuth = 30;
+    c.elevation = 20;
+    const RayCache cache(vol, c, settings, vol.lutDomain(settings, false));
+    for (const auto& tf : {test::bandTf(300, 700, 100, 0.2, {0.9f, 0.6f, 0.5f}),
+                           test::stepTf(1000, 1400, 1.0, {1, 1, 1}),
+                           test::bandTf(100, 1600, 300, 0.05, {0.3f, 0.7f, 1.0f})}) {
+        const auto d = compareImages(render(vol, tf, c, settings), cache.render(tf));
+        EXPECT_LT(d.meanAbs, kMeanTol);
+        EXPECT_LE(d.maxAbs, kMaxTol);
+    }
+}
+
+TEST_F(RayCacheTest, MatchesDirectPathFor2DTransferFunctions) {
+    const TransferFunction tf = boneWidgetTf();
+    const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, true));
+    const auto d = compareImages(render(vol, tf, Camera{}, settings), cache.render(tf));
+    EXPECT_LT(d.meanAbs, kMeanTol);
+    EXPECT_LE(d.maxAbs, kMaxTol);
+}
+
+TEST_F(RayCacheTest, DroppingInvisibleSamplesKeepsTheImage) {
+    const LutDomain domain = vol.lutDomain(settings, false);
+    const auto skin = test::bandTf(300, 700, 100, 0.3, {0.9f, 0.6f, 0.5f});
+    const auto bone = test::stepTf(1000, 1400, 1.0, {1, 1, 1});
+    const auto support = opacitySupport({buildLut(skin, domain), buildLut(bone, domain)});
+    const RayCache full(vol, Camera{}, settings, domain);
+    const RayCache pruned(vol, Camera{}, settings, domain, &support);
+    EXPECT_LT(pruned.sampleCount(), full.sampleCount() / 2);
+    EXPECT_EQ(full.render(skin).rgb, pruned.render(skin).rgb);
+    EXPECT_EQ(full.render(bone).rgb, pruned.render(bone).rgb);
+}
+
+TEST_F(RayCacheTest, SingleThreadedRenderEqualsParallelRender) {
+    const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, false));
+    const auto tf = test::bandTf(300, 700, 100, 0.2, {0.9f, 0.6f, 0.5f});
+    EXPECT_EQ(cache.render(tf, 1).rgb, cache.render(tf, 2).rgb);
+}
+
+TEST_F(RayCacheTest, RejectsALutOnAnotherDomain) {
+    const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, false));
+    LutDomain other = vol.lutDomain(settings, false);
+    other.valueBins = 1024;
+    const Lut lut = buildLut(test::stepTf(0, 1, 1, {1, 1, 1}), other);
+    EXPECT_THROW((void)cache.render(lut), Error);
+}
+
+}  // namespace
+}  // namespace tfs

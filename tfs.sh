@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# tfstudio set-up: installs the Debian packages it needs (only those missing), builds, prepares
+# the bundled sample data and runs the main job or the tests.
+#   ./tfs.sh demo    render the sample CT and MRI heads (the main job)
+#   ./tfs.sh test    build and run every test
+#   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
+#   ./tfs.sh build | deps | samples
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+BUILD=${TFS_BUILD_DIR:-$ROOT/build}
+JOBS=${TFS_JOBS:-$(nproc)}
+
+PACKAGES=(
+    g++ cmake make pkg-config ca-certificates
+    libvtk9-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+    nlohmann-json3-dev libcli11-dev libspdlog-dev zlib1g-dev
+    libgtest-dev libgmock-dev libbenchmark-dev
+    xvfb xauth
+    invesalius-examples mricron-data
+)
+
+log() { printf '\033[1m[tfs]\033[0m %s\n' "$*" >&2; }
+
+deps() {
+    local missing=()
+    for p in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+            missing+=("$p")
+    done
+    if ((${#missing[@]} == 0)); then
+        log "all ${#PACKAGES[@]} Debian packages present"
+        return
+    fi
+    log "installing: ${missing[*]}"
+    local sudo=()
+    [[ $(id -u) == 0 ]] || sudo=(sudo)
+    export DEBIAN_FRONTEND=noninteractive
+    "${sudo[@]}" apt-get update -q
+    "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+    log "building (Release) in $BUILD"
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >"$BUILD.configure.log" 2>&1 ||
+        { cat "$BUILD.configure.log"; exit 1; }
+    cmake --build "$BUILD" -j "$JOBS"
+}
+
+# The CT head from InVesalius's example project (a gzip tar: raw int16 LE 256x256x108 and a
+# plist with the spacing) gets a detached NRRD header; the MRI head is a NIfTI file as shipped.
+samples() {
+    local data=$ROOT/samples/data
+    mkdir -p "$data"
+    if [[ ! -s $data/ct-head.raw ]]; then
+        local inv=/usr/share/doc/invesalius-examples/examples/Cranium.inv3
+        [[ -f $inv ]] || { log "missing $inv (package invesalius-examples)"; exit 2; }
+        local tmp
+        tmp=$(mktemp -d)
+        tar -xzf "$inv" -C "$tmp"
+        local matrix
+        matrix=$(find "$tmp" -name matrix.dat | head -1)
+        [[ $(stat -c %s "$matrix") == 14155776 ]] || { log "unexpected $matrix size"; exit 2; }
+        mv "$matrix" "$data/ct-head.raw.tmp" && mv "$data/ct-head.raw.tmp" "$data/ct-head.raw"
+        rm -rf "$tmp"
+    fi
+    cat >"$data/ct-head.nhdr" <<'NHDR'
+NRRD0004
+# CT head "ProMED CT 0051" from Debian's invesalius-examples (Cranium.inv3), values in HU
+type: int16
+dimension: 3
+sizes: 256 256 108
+spacings: 0.95703125 0.95703125 1.5
+endian: little
+encoding: raw
+data file: ct-head.raw
+NHDR
+    ln -sf /usr/share/mricron/templates/ch2.nii.gz "$data/mri-head.nii.gz"
+    log "sample data in $data (ct-head.nhdr, mri-head.nii.gz)"
+}
+
+demo() {
+    local out=$ROOT/out/demo
+    mkdir -p "$out"
+    local cli=$BUILD/studio/tfstudio-cli
+    local ct=$ROOT/samples/data/ct-head.nhdr mri=$ROOT/samples/data/mri-head.nii.gz
+    log "rendering the sample heads into $out"
+    for tf in "$ROOT"/samples/tf/ct-*.json; do
+        "$cli" render "$ct" --tf "$tf" --elevation -90 --size 512 -o "$out/$(basename "${tf%.json}").png"
+    done
+    for tf in "$ROOT"/samples/tf/mri-*.json; do
+        "$cli" render "$mri" --tf "$tf" --elevation -90 --azimuth 30 --size 512 \
+            -o "$out/$(basename "${tf%.json}").png"
+    done
+    "$cli" info "$ct" | head -8
+    log "done: the images are in $out"
+}
+
+run_tests() {
+    log "running the tests"
+    (cd "$BUILD" && ctest --output-on-failure -j "$JOBS" --timeout 600)
+}
+
+bench() {
+    local out=$ROOT/out/bench
+    mkdir -p "$out"
+    xvfb-run -a -s "-screen 0 1024x768x24" "$BUILD/bench/tfs-bench-render" \
+        "$ROOT/samples/data/ct-head.nhdr" "$ROOT/samples/tf" | tee "$out/render.txt"
+}
+
+case "${1:-}" in
+    deps) deps ;;
+    build) deps && build ;;
+    samples) deps && samples ;;
+    demo) deps && build && samples && demo ;;
+    test) deps && build && samples && run_tests ;;
+    bench) deps && build && samples && bench ;;
+    *)
+        sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+        exit 2
+        ;;
+esac
