@@ -15,6 +15,7 @@ tfs_add_test_suite(render tfs_render tfs_tf)
 tfs_add_test_suite(similarity tfs_similarity)
 tfs_add_test_suite(optimize tfs_optimize)
 tfs_add_test_suite(edit tfs_edit)
+tfs_add_test_suite(selection tfs_selection)
 
 # End-to-end tests of the command-line tool (exit codes, messages, outputs).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

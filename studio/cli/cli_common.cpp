@@ -50,7 +50,7 @@ std::optional<RawLayout> RawOptions::layout() const {
         l.spacing[q] = toNumber(s[q], "--raw-spacing");
         if (!(l.spacing[q] > 0)) throw InputError("--raw-spacing: each value must be positive");
     }
-    l.type = parseScalarType(type);
+    flagged("--raw-type", [&] { l.type = parseScalarType(type); });
     if (endian != "little" && endian != "big")
         throw InputError("--raw-endian must be 'little' or 'big', got '" + endian + "'");
     l.bigEndian = endian == "big";
@@ -76,6 +76,7 @@ Camera CameraOptions::get() const {
 std::pair<int, int> parseSize(const std::string& text) {
     const auto x = text.find('x');
     auto whole = [&](const std::string& part) {
+        if (part.empty()) throw InputError("--size: '" + text + "' must be N or WxH");
         const double v = toNumber(part, "--size");
         if (v < 1 || v > 16384 || v != static_cast<int>(v))
             throw InputError("--size: '" + text + "' must be N or WxH with 1 <= N <= 16384");

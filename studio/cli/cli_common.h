@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tfs/core/camera.h"
+#include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/render/renderer.h"
@@ -32,10 +33,22 @@ std::pair<int, int> parseSize(const std::string& text);
 /// Parses "r,g,b" in 0..1 or "#rrggbb". Throws InputError.
 Rgb parseColor(const std::string& text);
 
+/// Runs `check`; an InputError it throws is re-thrown prefixed with the flag it came from.
+template <class F>
+void flagged(const std::string& flag, F&& check) {
+    try {
+        check();
+    } catch (const InputError& e) {
+        throw InputError(flag + ": " + e.what());
+    }
+}
+
 /// Registers each subcommand; main() dispatches.
 void addInfoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addEditCommand(CLI::App& app);
 void addSimilarityCommand(CLI::App& app);
+void addSelectCommand(CLI::App& app);
+void addViewpointCommand(CLI::App& app);
 
 }  // namespace tfs::cli

@@ -7,6 +7,8 @@
 #include "tfs/core/error.h"
 #include "tfs/edit/edit_report.h"
 #include "tfs/edit/edit_spec.h"
+#include "tfs/optimize/optimizer.h"
+#include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs::cli {
@@ -28,26 +30,23 @@ void prepareOutDir(const std::filesystem::path& dir) {
 }
 
 void run(const EditArgs& a) {
-    EditSpec spec = loadEditSpec(a.spec);
+    // Flag values first: a typo must not cost a volume load.
+    if (!a.metric.empty()) flagged("--metric", [&] { (void)makeMetric(a.metric); });
+    if (!a.optimizer.empty()) flagged("--optimizer", [&] { (void)makeOptimizer(a.optimizer); });
+    if (a.size && (*a.size < 16 || *a.size > 4096))
+        throw InputError("--size must lie between 16 and 4096 pixels");
+    EditSpec spec = loadEditSpec(a.spec, a.size);
     EditRequest& req = spec.request;
-    if (a.size) {
-        if (*a.size < 16 || *a.size > 4096) throw InputError("--size must lie in 16..4096");
-        // Masks were scaled to the spec's size; re-read at the new size by scaling again.
-        for (auto& op : req.operations)
-            for (auto& s : op.sources)
-                if (s.mask) s.mask = resizeMask(*s.mask, *a.size, *a.size);
-        req.render.width = req.render.height = *a.size;
-    }
     if (a.seed) req.optimizerSettings.seed = *a.seed;
     if (a.generations) req.optimizerSettings.maxGenerations = *a.generations;
     if (a.population) req.optimizerSettings.population = *a.population;
     if (a.threads) req.optimizerSettings.threads = *a.threads, req.render.threads = *a.threads;
     if (!a.metric.empty()) req.metric = a.metric;
     if (!a.optimizer.empty()) req.optimizer = a.optimizer;
-    const std::filesystem::path out = a.outDir;
-    prepareOutDir(out);
 
     const PreparedVolume volume(loadVolume(spec.volume));
+    const std::filesystem::path out = a.outDir;
+    prepareOutDir(out);
     const EditResult r = runEdit(volume, req, [&](const Progress& p) {
         if (!a.quiet)
             std::fprintf(stderr, "\rgeneration %3d  best energy %.4f  mean %.4f  evaluations %ld ",

@@ -20,6 +20,19 @@ int main(int argc, char** argv) {
     tfs::cli::addRenderCommand(app);
     tfs::cli::addEditCommand(app);
     tfs::cli::addSimilarityCommand(app);
+    tfs::cli::addSelectCommand(app);
+    tfs::cli::addViewpointCommand(app);
+    // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+        try {
+            (void)app.get_subcommand(argv[1]);
+        } catch (const CLI::OptionNotFound&) {
+            std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
+                      << "' (expected info, render, edit, similarity, select or viewpoint; see "
+                         "--help)\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

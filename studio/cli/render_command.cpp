@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli_common.h"
+#include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/render/ray_cache.h"
 #include "tfs/tf/tf_io.h"
@@ -31,6 +32,7 @@ void run(const RenderArgs& a) {
     const Camera camera = a.camera.get();
     // Read everything and check the output folder before the (long) render.
     const TransferFunction tf = loadTransferFunction(a.tf);
+    checkWritable(a.output);
     const Volume volume = loadVolume(a.volume, a.raw.layout());
     const auto start = std::chrono::steady_clock::now();
     const PreparedVolume prepared(volume);

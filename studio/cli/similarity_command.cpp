@@ -19,7 +19,9 @@ struct SimilarityArgs {
 void run(const SimilarityArgs& a) {
     MetricOptions options;
     options.threshold = a.threshold;
-    const auto metric = makeMetric(a.metric, options);
+    flagged("--threshold", [&] { validateOptions(options); });
+    std::unique_ptr<SimilarityMetric> metric;
+    flagged("--metric", [&] { metric = makeMetric(a.metric, options); });
     const Image target = readPng(a.target);
     const Image source = readPng(a.source);
     std::optional<Mask> mask;

@@ -143,6 +143,15 @@ TEST_F(EditTest, UnknownOpAndMalformedSpecs) {
     expectNoOutputs(dir_ / "out");
 }
 
+TEST_F(EditTest, SpecWithUnknownMetricOrOptimizer) {
+    json j = spec();
+    j["metric"] = "bogus";
+    expectSpecRejected(j, (dir_ / "spec.json").string());
+    j = spec();
+    j["ga"]["optimizer"] = "annealing";
+    expectSpecRejected(j, (dir_ / "spec.json").string());
+}
+
 TEST_F(EditTest, SpecNamingMissingFiles) {
     json j = spec();
     j["operations"][0]["sources"][1]["tf"] = "gone.json";

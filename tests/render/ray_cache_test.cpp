@@ -75,8 +75,9 @@ TEST_F(RayCacheTest, DroppingInvisibleSamplesKeepsTheImage) {
     const RayCache full(vol, Camera{}, settings, domain);
     const RayCache pruned(vol, Camera{}, settings, domain, &support);
     EXPECT_LT(pruned.sampleCount(), full.sampleCount() / 2);
-    EXPECT_EQ(full.render(skin).rgb, pruned.render(skin).rgb);
-    EXPECT_EQ(full.render(bone).rgb, pruned.render(bone).rgb);
+    // Same samples composited, only grouped differently in blocks: equal up to float rounding.
+    EXPECT_LE(compareImages(full.render(skin), pruned.render(skin)).maxAbs, 1);
+    EXPECT_LE(compareImages(full.render(bone), pruned.render(bone)).maxAbs, 1);
 }
 
 TEST_F(RayCacheTest, SingleThreadedRenderEqualsParallelRender) {

@@ -15,11 +15,17 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) 
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
         throw InputError(path.string(),
-                         "cannot write: folder '" + folder.string() + "' does not exist");
+                         "cannot write: '" + folder.string() +
+                             (fs::exists(folder, ec) ? "' is not a folder" : "' does not exist"));
+    if (fs::is_directory(path, ec))
+        throw InputError(path.string(), "cannot write: a folder of that name exists");
     // A unique name in the same folder, so the final rename is atomic on one file system.
     std::random_device rd;
-    const fs::path tmp =
-        folder / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+    std::string name = ".";  // built piecewise: GCC 12 warns (-Wrestrict) on the chained form
+    name += path.filename().string();
+    name += ".tmp";
+    name += std::to_string(rd() % 1000000);
+    const fs::path tmp = folder / name;
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw InputError(path.string(), "cannot write: folder is not writable");
@@ -27,15 +33,35 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) 
         out.flush();
         if (!out) {
             out.close();
-            fs::remove(tmp, ec);
+            std::error_code ignored;
+            fs::remove(tmp, ignored);
             throw InputError(path.string(), "write failed (disk full?)");
         }
     }
     fs::rename(tmp, path, ec);
     if (ec) {
-        fs::remove(tmp, ec);
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
         throw InputError(path.string(), "cannot replace the file: " + ec.message());
     }
+}
+
+void checkWritable(const std::filesystem::path& path) {
+    namespace fs = std::filesystem;
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw InputError(path.string(),
+                         "cannot write: '" + folder.string() +
+                             (fs::exists(folder, ec) ? "' is not a folder" : "' does not exist"));
+    if (fs::is_directory(path, ec))
+        throw InputError(path.string(), "cannot write: a folder of that name exists");
+    const fs::path probe = folder / ".tfs-write-check";
+    {
+        std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(path.string(), "cannot write: folder is not writable");
+    }
+    fs::remove(probe, ec);
 }
 
 std::string readFile(const std::filesystem::path& path) {

@@ -1,11 +1,14 @@
 #include "tfs/edit/edit_spec.h"
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/optimize/optimizer.h"
+#include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs {
@@ -74,6 +77,11 @@ class SpecReader {
         const auto path = file(j, key, where);
         Mask m = readMaskPng(path);
         if (m.count() == 0) throw InputError(path.string(), "mask selects no pixels");
+        if (std::int64_t(m.width) * h != std::int64_t(m.height) * w)
+            throw InputError(path.string(), "mask is " + std::to_string(m.width) + "x" +
+                                                std::to_string(m.height) + ", not the " +
+                                                std::to_string(w) + "x" + std::to_string(h) +
+                                                " edit view or a scaling of it");
         return resizeMask(m, w, h);  // a mask drawn on a 512 px view applies at 256 px
     }
 
@@ -168,7 +176,7 @@ class SpecReader {
 }  // namespace
 
 EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& baseDir,
-                       const std::string& what) {
+                       const std::string& what, std::optional<int> size) {
     json j;
     try {
         j = json::parse(text);
@@ -199,6 +207,10 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
                 req.render.height > 4096)
                 r.fail("size", "must lie between 16 and 4096 pixels");
         }
+        if (size) {
+            if (*size < 16 || *size > 4096) r.fail("size", "must lie between 16 and 4096 pixels");
+            req.render.width = req.render.height = *size;
+        }
         req.render.samplesPerVoxel = r.number(j, "samples_per_voxel", "", 2.0);
         if (j.contains("metric")) req.metric = j["metric"].get<std::string>();
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
@@ -225,12 +237,18 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
     } catch (const json::exception& e) {
         throw InputError(what, std::string("wrong value type (") + e.what() + ")");
     }
+    try {
+        (void)makeMetric(spec.request.metric, spec.request.metricOptions);
+        (void)makeOptimizer(spec.request.optimizer);
+    } catch (const InputError& e) {
+        throw InputError(what, e.what());
+    }
     return spec;
 }
 
-EditSpec loadEditSpec(const std::filesystem::path& path) {
+EditSpec loadEditSpec(const std::filesystem::path& path, std::optional<int> size) {
     const std::string text = readFile(path);
-    return parseEditSpec(text, path.parent_path(), path.string());
+    return parseEditSpec(text, path.parent_path(), path.string(), size);
 }
 
 }  // namespace tfs

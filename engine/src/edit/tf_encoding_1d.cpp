@@ -103,7 +103,10 @@ Encoding1D::Encoding1D(std::vector<TransferFunction1D> sources) : sources_(std::
             const double f = std::clamp((x - lo) / dx, 0.0, double(kFineSamples - 1));
             const int f0 = std::min(static_cast<int>(f), kFineSamples - 2);
             const double sm = s[f0] + (f - f0) * (s[f0 + 1] - s[f0]);
-            maxOpacity_[i] = std::max({maxOpacity_[i], opacity_[k][i], sm});
+            // The smoothed tails reach into values no source shows (air, for a skin TF); opacity
+            // there adds nothing any source has, so only the sources' own support carries genes.
+            if (opacity_[k][i] > 0.0)
+                maxOpacity_[i] = std::max({maxOpacity_[i], opacity_[k][i], sm});
         }
     }
     colourWeights_.assign(sources_.size(), 1.0);

@@ -59,6 +59,24 @@ void addBlocks(TileCache& tc, std::size_t first, int valueBins) {
     }
 }
 
+// A run of composited samples: premultiplied colour and transmittance, joinable front to back.
+struct Segment {
+    float r = 0, g = 0, b = 0, t = 1;
+    void add(const std::array<float, 4>& e, const CachedSample& s, float dScale, float sScale) {
+        const float d = s.diffuse * dScale, sp = s.specular * sScale * e[3];
+        r += t * (d * e[0] + sp);
+        g += t * (d * e[1] + sp);
+        b += t * (d * e[2] + sp);
+        t *= 1.0f - e[3];
+    }
+    void append(const Segment& back) {
+        r += t * back.r;
+        g += t * back.g;
+        b += t * back.b;
+        t *= back.t;
+    }
+};
+
 }  // namespace
 
 struct RayCache::Impl {
@@ -179,23 +197,35 @@ Image RayCache::render(const Lut& lut, int threads) const {
         std::size_t pixel = 0;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++pixel) {
-                Accumulator acc;
                 const CachedSample* base = tc.samples.data();
                 const std::uint32_t end = tc.begin[pixel + 1];
                 std::uint32_t b = tc.blockBegin[pixel];
+                Segment ray;
                 for (std::uint32_t first = tc.begin[pixel]; first < end; first += kBlock, ++b) {
                     const BlockRange r = tc.blocks[b];
                     if (visibleUpTo[r.maxBin + 1] == visibleUpTo[r.minBin]) continue;
                     const CachedSample* s = base + first;
-                    const CachedSample* blockEnd = base + std::min(end, first + kBlock);
-                    for (; s != blockEnd; ++s) {
-                        const auto& e = entries[s->cell];
-                        if (e[3] <= 0.0f) continue;
-                        acc.add(e, {s->diffuse * dScale, s->specular * sScale});
-                        if (acc.a >= stop) break;
+                    if (end - first >= kBlock) {
+                        // Compositing is associative: the block's two halves are composited as
+                        // independent chains and then joined, doubling the work in flight.
+                        Segment lo, hi;
+                        for (int i = 0; i < kBlock / 2; ++i) {
+                            lo.add(entries[s[i].cell], s[i], dScale, sScale);
+                            hi.add(entries[s[i + kBlock / 2].cell], s[i + kBlock / 2], dScale,
+                                   sScale);
+                        }
+                        ray.append(lo);
+                        ray.append(hi);
+                    } else {
+                        Segment tail;
+                        for (const CachedSample* e = base + end; s != e;
+                             ++s)  // the ray's last, short block
+                            tail.add(entries[s->cell], *s, dScale, sScale);
+                        ray.append(tail);
                     }
-                    if (acc.a >= stop) break;
+                    if (ray.t <= 1.0f - stop) break;
                 }
+                Accumulator acc{ray.r, ray.g, ray.b, 1.0f - ray.t};
                 acc.writeTo(image.pixel(x, y), settings.background);
             }
         }
