@@ -4,6 +4,7 @@
 #   ./tfs.sh demo    render the sample CT and MRI heads (the main job)
 #   ./tfs.sh test    build and run every test
 #   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
+#   ./tfs.sh experiments  the fusion experiments behind docs/editing-results.md
 #   ./tfs.sh build | deps | samples
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -86,14 +87,30 @@ demo() {
     local ct=$ROOT/samples/data/ct-head.nhdr mri=$ROOT/samples/data/mri-head.nii.gz
     log "rendering the sample heads into $out"
     for tf in "$ROOT"/samples/tf/ct-*.json; do
-        "$cli" render "$ct" --tf "$tf" --elevation -90 --size 512 -o "$out/$(basename "${tf%.json}").png"
-    done
-    for tf in "$ROOT"/samples/tf/mri-*.json; do
-        "$cli" render "$mri" --tf "$tf" --elevation -90 --azimuth 30 --size 512 \
+        "$cli" render "$ct" --tf "$tf" --azimuth 180 --elevation 90 --zoom 1.3 --size 512 \
             -o "$out/$(basename "${tf%.json}").png"
     done
-    "$cli" info "$ct" | head -8
-    log "done: the images are in $out"
+    for tf in "$ROOT"/samples/tf/mri-*.json; do
+        "$cli" render "$mri" --tf "$tf" --azimuth 200 --elevation 80 --size 512 \
+            -o "$out/$(basename "${tf%.json}").png"
+    done
+    log "fusing skin and bone by editing images (paper Fig. 1): a genetic search, ~10 s"
+    "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
+        --compare-linear
+    log "done: images in $out; the fused TF and its report in $out/fuse-skin-bone"
+    log "  (comparison.png: sources, best linear TF combination, edit result)"
+}
+
+# The fusion experiments behind docs/editing-results.md: two vote settings x two metrics.
+experiments() {
+    local out=$ROOT/out/experiments cli=$BUILD/studio/tfstudio-cli
+    mkdir -p "$out"
+    for spec in ct-fuse-skin-bone ct-fuse-skin-bone-73; do
+        for metric in contour contour-paper; do
+            "$cli" edit "$ROOT/samples/edits/$spec.json" --metric "$metric" --compare-linear -q \
+                -o "$out/$spec-$metric"
+        done
+    done
 }
 
 run_tests() {
@@ -115,6 +132,7 @@ case "${1:-}" in
     demo) deps && build && samples && demo ;;
     test) deps && build && samples && run_tests ;;
     bench) deps && build && samples && bench ;;
+    experiments) deps && build && samples && experiments ;;
     *)
         sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
         exit 2

@@ -142,6 +142,9 @@ Results measure(const Options& o, const Volume& volume, const std::vector<Transf
         return i < o.warmup ? tfs[i % tfs.size()] : tfs[i - o.warmup];
     };
     const int total = o.warmup + o.frames;
+    // First, so that a missing X display fails before any timing.
+    bench::VtkReference vtk(volume, camera, settings);
+    r.vtkThreads = vtk.threads();
 
     Stopwatch w;
     const PreparedVolume prepared(volume);
@@ -187,8 +190,6 @@ Results measure(const Options& o, const Volume& volume, const std::vector<Transf
         if (i >= o.warmup) r.cachedOneThread.add(f.wallMs(), f.cpuMs());
     }
 
-    bench::VtkReference vtk(volume, camera, settings);
-    r.vtkThreads = vtk.threads();
     for (int i = 0; i < total; ++i) {
         const Stopwatch f;
         vtk.setTransferFunction(tfAt(i));

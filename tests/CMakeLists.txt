@@ -3,6 +3,9 @@ include(GoogleTest)
 add_library(tfs_test_support STATIC support/phantoms.cpp support/test_paths.cpp)
 target_include_directories(tfs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(tfs_test_support PUBLIC tfs_core GTest::gtest)
+# So a test binary run by hand (not through CTest) still finds baselines and its scratch folder.
+target_compile_definitions(tfs_test_support PRIVATE TFS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TFS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 tfs_add_test_suite(core tfs_core)
 tfs_add_test_suite(tf tfs_tf)

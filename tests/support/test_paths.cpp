@@ -8,7 +8,7 @@ namespace tfs::test {
 
 std::filesystem::path sourceDir() {
     if (const char* s = std::getenv("TFS_SOURCE_DIR")) return s;
-    return std::filesystem::current_path().parent_path();
+    return TFS_DEFAULT_SOURCE_DIR;
 }
 
 std::filesystem::path scratchDir() {
