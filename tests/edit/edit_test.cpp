@@ -139,6 +139,27 @@ TEST_F(EditTest, ReportsFloorsAndCrossSimilarities) {
     EXPECT_LT(res.terms[0].cross[1], 0.5);
 }
 
+TEST_F(EditTest, TargetsOverrideTheWeightAndCoherencePullsTowardsItsReference) {
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 10;
+    EditSource a = source("A", kA, 0.5), b = source("B", kB, 0.5);
+    a.target = 0.8;
+    r.operations.push_back({EditOp::Blend, {a, b}});
+    const EditResult free = runEdit(volume, r);
+    EXPECT_DOUBLE_EQ(free.terms[0].target, 0.8);
+    EXPECT_DOUBLE_EQ(free.terms[0].coefficient, 0.5);
+    EXPECT_EQ(free.coherence, 0.0);
+
+    r.coherenceWeight = 5.0;
+    r.coherenceTo = TransferFunction{kB};
+    r.warmStart = {TransferFunction{kB}};
+    const EditResult pulled = runEdit(volume, r);
+    EXPECT_GT(pulled.coherence, 0.0);
+    EXPECT_LE(pulled.energy, pulled.linear.energy + 1e-12);
+    // Pulled towards B's TF: B's contours are kept at least as well as without the pull.
+    EXPECT_GE(pulled.terms[1].similarity, free.terms[1].similarity - 1e-12);
+}
+
 TEST_F(EditTest, BadVotesAndMasksAreRejected) {
     EditRequest r = request();
     r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.5)}});

@@ -59,6 +59,13 @@ TEST(TfEncoding1D, ColoursComeFromTheSourcesWeightedByOpacity) {
     EXPECT_NEAR(tf.colorAt(600)[1], 1.0f, 1e-6);   // only bone
 }
 
+TEST(TfEncoding1D, EncodingASourceDecodesBackToIt) {
+    const auto enc = makeEncoding({kSkin, kBone});
+    const auto tf = std::get<TransferFunction1D>(enc->decode(enc->encode(kBone)));
+    for (double x = -700; x <= 800; x += 10) EXPECT_NEAR(tf.opacityAt(x), kBone.opacityAt(x), 1e-9);
+    EXPECT_THROW((void)enc->encode(TransferFunction2D{}), InputError);
+}
+
 TEST(TfEncoding2D, OneGenePerWidget) {
     TransferFunction2D a, b;
     TriangleWidget w;

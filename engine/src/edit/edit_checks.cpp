@@ -25,6 +25,9 @@ void validateRequest(const EditRequest& req) {
             if (op.op != EditOp::Delete && !(src.weight >= 0.0 && src.weight <= 1.0))
                 throw InputError(who + ": " + name + " " + std::to_string(src.weight) +
                                  " lies outside [0, 1]");
+            if (src.target && !(*src.target >= 0.0 && *src.target <= 1.0))
+                throw InputError(who + ": target similarity " + std::to_string(*src.target) +
+                                 " lies outside [0, 1]");
             if (op.op == EditOp::Delete && !src.mask)
                 throw InputError(who + ": a delete needs the region to remove (a mask or rect)");
             if (src.mask) {

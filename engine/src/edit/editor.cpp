@@ -142,10 +142,12 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
             const Mask* m = mask ? &*mask : nullptr;
             switch (op.op) {
                 case EditOp::Fuse:
-                    addTerm(o, s, src, image, m, "vote", src.weight, src.weight);
+                    addTerm(o, s, src, image, m, "vote", src.weight,
+                            src.target.value_or(src.weight));
                     break;
                 case EditOp::Blend:
-                    addTerm(o, s, src, image, m, "alpha", src.weight, src.weight);
+                    addTerm(o, s, src, image, m, "alpha", src.weight,
+                            src.target.value_or(src.weight));
                     break;
                 case EditOp::Delete:
                     if (!m)
@@ -164,6 +166,20 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     const EditEnergy energy(metric, std::move(prepared), terms);
     edit_detail::reportReachability(energy, result, req.render);
 
+    // Coherence with a reference TF, measured on the classification grid's opacities.
+    std::vector<float> reference;
+    if (req.coherenceWeight > 0.0 && req.coherenceTo) {
+        const Lut ref = buildLut(*req.coherenceTo, domain);
+        for (const auto& c : ref.rgba) reference.push_back(c[3]);
+    }
+    auto coherence = [&](const Lut& lut) {
+        if (reference.empty()) return 0.0;
+        double sum = 0;
+        for (std::size_t i = 0; i < reference.size(); ++i)
+            sum += std::fabs(double(lut.rgba[i][3]) - reference[i]);
+        return req.coherenceWeight * sum / double(reference.size());
+    };
+
     // Linear baseline on a weight grid over the distinct source TFs.
     const std::size_t n = distinct.tfs.size();
     const int steps = linearSteps(n, req.linearSteps);
@@ -180,7 +196,8 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     parallelFor(threads, threads, [&](int worker) {
         for (long i = worker; i < grid; i += threads) {
             buildLut(encoding->linearTf(weightsOf(i)), domain, scratch[worker]);
-            gridEnergy[i] = energy.evaluate(cache.render(scratch[worker], 1)).energy;
+            gridEnergy[i] = energy.evaluate(cache.render(scratch[worker], 1)).energy +
+                            coherence(scratch[worker]);
         }
     });
     const long bestIndex =
@@ -189,9 +206,10 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     LinearBaseline& lin = result.linear;
     lin.weights = weightsOf(bestIndex);
     lin.tf = encoding->linearTf(lin.weights);
-    lin.image = cache.render(lin.tf);
+    const Lut linLut = buildLut(lin.tf, domain);
+    lin.image = cache.render(linLut);
     const auto linValue = energy.evaluate(lin.image);
-    lin.energy = linValue.energy;
+    lin.energy = linValue.energy + coherence(linLut);
     lin.similarity = linValue.similarity;
 
     // The genetic search, seeded with the best linear combination and each source alone.
@@ -204,6 +222,9 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
         unit[k] = 1.0;
         problem.seeds.push_back(encoding->linearGenome(unit));
     }
+    for (const auto& tf : req.warmStart)
+        if (problem.seeds.size() < std::size_t(req.optimizerSettings.population))
+            problem.seeds.push_back(encoding->encode(tf));
     problem.sampleInitial = [&](std::mt19937_64& rng) {
         std::uniform_real_distribution<double> u(0.0, 1.0);
         std::vector<double> w(n);
@@ -212,7 +233,8 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     };
     problem.energy = [&](std::span<const double> genome, int worker) {
         buildLut(encoding->decode(genome), domain, scratch[worker]);
-        return energy.evaluate(cache.render(scratch[worker], 1)).energy;
+        return energy.evaluate(cache.render(scratch[worker], 1)).energy +
+               coherence(scratch[worker]);
     };
     OptimizerSettings settings = req.optimizerSettings;
     settings.threads = threads;
@@ -223,9 +245,11 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     result.searchSeconds = since(searchStart);
 
     result.tf = encoding->decode(found.best);
-    result.image = cache.render(result.tf);
+    const Lut finalLut = buildLut(result.tf, domain);
+    result.image = cache.render(finalLut);
     const auto value = energy.evaluate(result.image);
-    result.energy = value.energy;
+    result.coherence = coherence(finalLut);
+    result.energy = value.energy + result.coherence;
     for (std::size_t i = 0; i < value.similarity.size(); ++i)
         result.terms[i].similarity = value.similarity[i];
     result.generations = found.generations;

@@ -202,6 +202,18 @@ std::vector<double> Encoding1D::linearGenome(std::span<const double> weights) co
     return genome;
 }
 
+std::vector<double> Encoding1D::encode(const TransferFunction& tf) const {
+    if (!std::holds_alternative<TransferFunction1D>(tf))
+        throw InputError("cannot encode a 2D TF on a 1D genome");
+    const auto& t = std::get<TransferFunction1D>(tf);
+    std::vector<double> genome(size());
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+        if (geneOf_[i] >= 0)
+            genome[geneOf_[i]] =
+                std::clamp(t.opacityAt(positions_[i]), 0.0, bounds_.upper[geneOf_[i]]);
+    return genome;
+}
+
 void Encoding1D::adoptLinear(std::span<const double> weights) {
     const auto opacity = linearOpacity(weights);
     for (std::size_t i = 0; i < positions_.size(); ++i)

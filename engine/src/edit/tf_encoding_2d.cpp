@@ -40,6 +40,19 @@ TransferFunction Encoding2D::linearTf(std::span<const double> weights) const {
     return decode(linearGenome(weights));
 }
 
+std::vector<double> Encoding2D::encode(const TransferFunction& tf) const {
+    if (!std::holds_alternative<TransferFunction2D>(tf))
+        throw InputError("cannot encode a 1D TF on a 2D genome");
+    const auto& t = std::get<TransferFunction2D>(tf);
+    if (t.widgets.size() != widgets_.size())
+        throw InputError("a 2D TF with " + std::to_string(t.widgets.size()) +
+                         " widgets does not fit a genome of " + std::to_string(widgets_.size()));
+    std::vector<double> genome(widgets_.size());
+    for (std::size_t i = 0; i < widgets_.size(); ++i)
+        genome[i] = std::clamp(t.widgets[i].maxOpacity, 0.0, 1.0);
+    return genome;
+}
+
 std::unique_ptr<TfEncoding> makeEncoding(const std::vector<TransferFunction>& sources) {
     if (sources.empty()) throw InputError("an edit needs at least one source TF");
     const bool twoD = is2D(sources.front());

@@ -13,6 +13,7 @@ class Encoding1D final : public TfEncoding {
     [[nodiscard]] TransferFunction linearTf(std::span<const double> weights) const override;
     [[nodiscard]] std::vector<double> linearGenome(std::span<const double> weights) const override;
     void adoptLinear(std::span<const double> weights) override;
+    [[nodiscard]] std::vector<double> encode(const TransferFunction& tf) const override;
 
   private:
     void rebuildGenes();
@@ -41,6 +42,7 @@ class Encoding2D final : public TfEncoding {
     [[nodiscard]] TransferFunction linearTf(std::span<const double> weights) const override;
     [[nodiscard]] std::vector<double> linearGenome(std::span<const double> weights) const override;
     void adoptLinear(std::span<const double>) override {}  // every linear genome fits [0, 1]
+    [[nodiscard]] std::vector<double> encode(const TransferFunction& tf) const override;
 
   private:
     std::vector<TriangleWidget> widgets_;

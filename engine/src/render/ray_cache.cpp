@@ -202,6 +202,8 @@ Image RayCache::render(const Lut& lut, int threads) const {
                 std::uint32_t b = tc.blockBegin[pixel];
                 Segment ray;
                 for (std::uint32_t first = tc.begin[pixel]; first < end; first += kBlock, ++b) {
+                    // A block is one cache line; the stream is memory bound, so ask ahead.
+                    __builtin_prefetch(base + first + 4 * kBlock);
                     const BlockRange r = tc.blocks[b];
                     if (visibleUpTo[r.maxBin + 1] == visibleUpTo[r.minBin]) continue;
                     const CachedSample* s = base + first;

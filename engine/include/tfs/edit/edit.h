@@ -24,6 +24,9 @@ struct EditSource {
     double weight = 1.0;           ///< fuse: the vote V_k; blend: alpha_k; delete: unused
     std::optional<Mask> mask;      ///< fuse/blend: the feature; delete: region A to remove
     std::optional<Camera> camera;  ///< the view the source (and its mask) was made in
+    /// fuse/blend: the similarity aimed at, when it differs from the weight (the timeline maps
+    /// alphas onto the reachable range); the term is then weight * |target - S|.
+    std::optional<double> target;
 };
 
 struct EditOperation {
@@ -40,6 +43,14 @@ struct EditRequest {
     std::string optimizer = "ga";
     OptimizerSettings optimizerSettings;
     int linearSteps = 0;  ///< weight-grid steps per source for the linear baseline; 0 = auto
+    /// TFs put into the initial population (encoded onto the genome): a warm start, e.g. the
+    /// previous in-between frame's TF. Must be of the sources' kind.
+    std::vector<TransferFunction> warmStart;
+    /// Adds coherenceWeight * mean |opacity - opacity of coherenceTo| over the classification
+    /// grid to the energy (and to the linear baseline's): keeps consecutive frames of an
+    /// animation close. 0 = off.
+    double coherenceWeight = 0.0;
+    std::optional<TransferFunction> coherenceTo;
 };
 
 /// What one energy term measured.
@@ -61,7 +72,8 @@ struct LinearBaseline {
 
 struct EditResult {
     TransferFunction tf;
-    Image image;  ///< at the optimisation size
+    double coherence = 0;  ///< the coherence term's share of `energy` (0 when off)
+    Image image;           ///< at the optimisation size
     double energy = 0;
     std::vector<TermReport> terms;
     LinearBaseline linear;

@@ -31,6 +31,10 @@ class TfEncoding {
     /// The genome closest to linearTf(weights) within the bounds.
     [[nodiscard]] virtual std::vector<double> linearGenome(
         std::span<const double> weights) const = 0;
+    /// The genome closest to `tf` within the bounds (1D: its opacity at the positions; 2D: the
+    /// maximum opacity of each widget, matched by index). Throws InputError for a TF of the
+    /// other kind or, in 2D, with another number of widgets.
+    [[nodiscard]] virtual std::vector<double> encode(const TransferFunction& tf) const = 0;
     /// Widens the bounds so linearGenome(weights) decodes to linearTf(weights) exactly, and mixes
     /// colours with these weights from now on (the best linear combination seeds the search).
     virtual void adoptLinear(std::span<const double> weights) = 0;

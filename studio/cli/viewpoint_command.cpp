@@ -1,0 +1,127 @@
+// `tfstudio-cli viewpoint VOLUME --tf TF.json [--candidates 64] [--json] [--sheet SHEET.png]`:
+// the best camera by viewpoint entropy, for the whole TF or for features selected on views.
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "tfs/core/error.h"
+#include "tfs/selection/viewpoint.h"
+#include "tfs/tf/tf_io.h"
+
+namespace tfs::cli {
+namespace {
+
+struct ViewpointArgs {
+    std::string volume, tf, sheet;
+    std::vector<std::string> features;
+    int candidates = 64, grid = 48, sheetCount = 0, tile = 128, columns = 8, threads = 0;
+    int show = 5;
+    double zoom = 1.0, samples = 2.0;
+    bool json = false;
+    RawOptions raw;
+};
+
+/// "MASK.png@azimuth,elevation" -> a feature selected in that view (zoom as --zoom).
+SelectedFeature parseFeature(const std::string& text, double zoom) {
+    const auto at = text.rfind('@');
+    if (at == std::string::npos)
+        throw InputError("--feature: expected MASK.png@azimuth,elevation, got '" + text + "'");
+    const std::string path = text.substr(0, at), angles = text.substr(at + 1);
+    const auto comma = angles.find(',');
+    SelectedFeature f;
+    try {
+        std::size_t used1 = 0, used2 = 0;
+        f.camera.azimuth = std::stod(angles.substr(0, comma), &used1);
+        f.camera.elevation = std::stod(angles.substr(comma + 1), &used2);
+        if (comma == std::string::npos || used1 != comma || used2 != angles.size() - comma - 1)
+            throw std::invalid_argument("angles");
+    } catch (const std::exception&) {
+        throw InputError("--feature: '" + angles + "' is not azimuth,elevation in degrees");
+    }
+    f.camera.zoom = zoom;
+    f.mask = readMaskPng(path);
+    if (f.mask.count() == 0) throw InputError(path, "the feature mask selects no pixels");
+    return f;
+}
+
+nlohmann::json toJson(const ViewScore& v) {
+    return {{"azimuth", v.camera.azimuth},
+            {"elevation", v.camera.elevation},
+            {"score", v.score}};
+}
+
+void run(const ViewpointArgs& a) {
+    if (a.show < 0) throw InputError("--show must be 0 or more");
+    const TransferFunction tf = loadTransferFunction(a.tf);
+    std::vector<SelectedFeature> features;
+    for (const auto& f : a.features) features.push_back(parseFeature(f, a.zoom));
+    const Volume volume = loadVolume(a.volume, a.raw.layout());
+    const auto start = std::chrono::steady_clock::now();
+    const PreparedVolume prepared(volume);
+    ViewpointOptions options;
+    options.candidates = a.candidates;
+    options.gridSize = a.grid;
+    options.zoom = a.zoom;
+    options.settings.threads = a.threads;
+    options.settings.samplesPerVoxel = a.samples;
+    const Lut lut = buildLut(tf, prepared.lutDomain(options.settings, is2D(tf)));
+    const ViewpointResult result = features.empty()
+                                       ? findBestViewpoint(prepared, lut, options)
+                                       : findBestViewpoint(prepared, lut, features, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!a.sheet.empty()) {
+        const int count = a.sheetCount > 0 ? a.sheetCount : static_cast<int>(result.ranked.size());
+        writePng(a.sheet, viewpointSheet(prepared, lut, result, count, a.tile, a.columns,
+                                         options.settings));
+    }
+    const ViewScore& best = result.best();
+    if (a.json) {
+        nlohmann::json ranked = nlohmann::json::array();
+        for (const auto& v : result.ranked) ranked.push_back(toJson(v));
+        nlohmann::json j = toJson(best);
+        j["candidates"] = ranked;
+        j["features"] = features.size();
+        j["seconds"] = seconds;
+        if (!a.sheet.empty()) j["sheet"] = a.sheet;
+        std::printf("%s\n", j.dump(2).c_str());
+        return;
+    }
+    std::printf("azimuth %.1f elevation %.1f score %.4f\n", best.camera.azimuth,
+                best.camera.elevation, best.score);
+    const int show = std::min<int>(a.show, static_cast<int>(result.ranked.size()));
+    for (int i = 1; i < show; ++i)
+        std::printf("  #%d azimuth %.1f elevation %.1f score %.4f\n", i + 1,
+                    result.ranked[i].camera.azimuth, result.ranked[i].camera.elevation,
+                    result.ranked[i].score);
+    std::printf("(%zu candidates, %.2f s%s%s)\n", result.ranked.size(), seconds,
+                a.sheet.empty() ? "" : ", contact sheet ", a.sheet.c_str());
+}
+
+}  // namespace
+
+void addViewpointCommand(CLI::App& app) {
+    auto a = std::make_shared<ViewpointArgs>();
+    CLI::App* sub = app.add_subcommand(
+        "viewpoint", "Find a good camera by viewpoint entropy over candidate views");
+    sub->add_option("volume", a->volume, "Volume file or DICOM folder")->required();
+    sub->add_option("--tf", a->tf, "Transfer function (ParaView preset JSON)")->required();
+    sub->add_option("--candidates", a->candidates, "Views on the sphere (default 64)");
+    sub->add_option("--grid", a->grid, "Coarse grid voxels along the longest axis (default 48)");
+    sub->add_option("--feature", a->features,
+                    "Only rank for a feature: MASK.png@azimuth,elevation (repeatable)");
+    sub->add_option("--zoom", a->zoom, "Zoom of the cameras returned and rendered (default 1)");
+    sub->add_option("--sheet", a->sheet, "Write a contact sheet PNG of the ranked candidates");
+    sub->add_option("--sheet-count", a->sheetCount, "Candidates on the sheet (default all)");
+    sub->add_option("--tile", a->tile, "Sheet tile size in pixels (default 128)");
+    sub->add_option("--columns", a->columns, "Sheet columns (default 8)");
+    sub->add_option("--show", a->show, "Ranked views printed (default 5)");
+    sub->add_option("--samples-per-voxel", a->samples, "Ray samples per voxel for the sheet");
+    sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
+    sub->add_flag("--json", a->json, "Machine-readable output (every candidate, ranked)");
+    a->raw.add(*sub);
+    sub->callback([a] { run(*a); });
+}
+
+}  // namespace tfs::cli

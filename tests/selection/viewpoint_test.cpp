@@ -1,0 +1,177 @@
+// Viewpoint entropy on phantoms whose good and bad views are known.
+#include "tfs/selection/viewpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "phantoms.h"
+#include "tfs/core/error.h"
+#include "tfs/core/mask_ops.h"
+
+namespace tfs {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::array<double, 3> toEye(const Camera& c) {
+    const auto d = makeFrame(c, {0, 0, 0}, 1.0).direction;
+    return {-d[0], -d[1], -d[2]};
+}
+
+double angleDeg(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return std::acos(std::clamp(dot, -1.0, 1.0)) / kDeg;
+}
+
+/// Opaque above 300: both of twoMaterial's spheres (500 and 1500) show.
+TransferFunction1D showBoth() {
+    TransferFunction1D tf;
+    tf.color = {{0, {1, 1, 1}}, {2000, {1, 1, 1}}};
+    tf.opacity = {{0, 0.0}, {250, 0.0}, {350, 0.8}, {2000, 0.8}};
+    return tf;
+}
+
+struct Scene {
+    PreparedVolume volume{test::twoMaterial(48)};
+    RenderSettings settings;
+    Lut lut;
+    Scene() {
+        settings.width = settings.height = 64;
+        lut = buildLut(TransferFunction(showBoth()), volume.lutDomain(settings, false));
+    }
+    double scoreFrom(const std::array<double, 3>& eye, const std::vector<SelectedFeature>& f = {}) {
+        // The one candidate's score, by asking for a single view along `eye`... via ranking all
+        // candidates and picking the nearest one.
+        ViewpointOptions o;
+        o.settings = settings;
+        o.candidates = 200;
+        const auto r = f.empty() ? findBestViewpoint(volume, lut, o)
+                                 : findBestViewpoint(volume, lut, f, o);
+        double best = 1e9, score = 0;
+        for (const auto& v : r.ranked) {
+            const double a = angleDeg(toEye(v.camera), eye);
+            if (a < best) best = a, score = v.score;
+        }
+        return score;
+    }
+};
+
+TEST(Viewpoint, CameraFromDirectionMatchesTheRenderersFrame) {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<std::array<double, 3>> dirs{{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 0, -1},
+                                            {0, 1, 0}, {0, -1, 0}, {1, 1, 1}};
+    for (int i = 0; i < 20; ++i) dirs.push_back({n(rng), n(rng), n(rng)});
+    for (const auto& d : dirs) {
+        const double len = std::hypot(d[0], d[1], d[2]);
+        const auto eye = toEye(cameraFromDirection(d));
+        for (int q = 0; q < 3; ++q) EXPECT_NEAR(eye[q], d[q] / len, 1e-9);
+    }
+    EXPECT_THROW(cameraFromDirection({0, 0, 0}), InputError);
+}
+
+TEST(Viewpoint, CandidatesCoverTheSphereEvenly) {
+    const auto cams = sphereCandidates(64);
+    ASSERT_EQ(cams.size(), 64u);
+    std::array<double, 3> mean{0, 0, 0};
+    double closest = 180, farthest = 0;  // over each candidate's nearest neighbour
+    for (std::size_t i = 0; i < cams.size(); ++i) {
+        const auto e = toEye(cams[i]);
+        for (int q = 0; q < 3; ++q) mean[q] += e[q] / cams.size();
+        double nearest = 180;
+        for (std::size_t j = 0; j < cams.size(); ++j)
+            if (j != i) nearest = std::min(nearest, angleDeg(e, toEye(cams[j])));
+        closest = std::min(closest, nearest);
+        farthest = std::max(farthest, nearest);
+    }
+    EXPECT_LT(std::hypot(mean[0], mean[1], mean[2]), 0.02);
+    // 64 equal-area cells are about 25 degrees across.
+    EXPECT_GT(closest, 15.0);
+    EXPECT_LT(farthest, 35.0);
+    EXPECT_THROW(sphereCandidates(0), InputError);
+}
+
+TEST(Viewpoint, BestViewOfTwoSpheresIsAcrossTheirAxis) {
+    Scene s;
+    ViewpointOptions o;
+    o.settings = s.settings;
+    const auto r = findBestViewpoint(s.volume, s.lut, o);
+    ASSERT_EQ(r.ranked.size(), 64u);
+    for (std::size_t i = 1; i < r.ranked.size(); ++i)
+        EXPECT_GE(r.ranked[i - 1].score, r.ranked[i].score);
+    // Along x one sphere hides the other. The spheres (radius 9.6) are 22 voxels apart, so no
+    // view more than 61 degrees off the axis has them overlap: the best view lies in that band
+    // (5 degrees of slack for the coarse grid), and views across it score alike.
+    const double offAxis = angleDeg(toEye(r.best().camera), {1, 0, 0});
+    EXPECT_GT(offAxis, 56.0);
+    EXPECT_LT(offAxis, 124.0);
+    // And the worst views look along the axis (within 30 degrees).
+    const double worst = angleDeg(toEye(r.ranked.back().camera), {1, 0, 0});
+    EXPECT_TRUE(worst < 30.0 || worst > 150.0) << worst;
+    EXPECT_GT(r.best().score, r.ranked.back().score + 0.05);
+    double across = 0, along = 0;
+    int nAcross = 0, nAlong = 0;
+    for (const auto& v : r.ranked) {
+        const double a = angleDeg(toEye(v.camera), {1, 0, 0});
+        if (a > 75 && a < 105) across += v.score, ++nAcross;
+        if (a < 30 || a > 150) along += v.score, ++nAlong;
+    }
+    ASSERT_GT(nAcross, 0);
+    ASSERT_GT(nAlong, 0);
+    EXPECT_GT(across / nAcross, along / nAlong + 0.02);
+}
+
+TEST(Viewpoint, AFeatureIsBestSeenFromItsOwnSide) {
+    Scene s;
+    // In the front view (+x to the right) sphere A (x = 0.27 n) fills the left half.
+    SelectedFeature a{Camera{}, rectangleMask(64, 64, {0, 0, 32, 64})};
+    const double fromA = s.scoreFrom({-1, 0, 0}, {a});
+    const double fromB = s.scoreFrom({1, 0, 0}, {a});  // A hides behind B
+    EXPECT_GT(fromA, fromB + 0.05);
+    ViewpointOptions o;
+    o.settings = s.settings;
+    const auto r = findBestViewpoint(s.volume, s.lut, {a}, o);
+    EXPECT_GT(angleDeg(toEye(r.best().camera), {1, 0, 0}), 60.0);
+}
+
+TEST(Viewpoint, BadInputThrows) {
+    Scene s;
+    ViewpointOptions o;
+    o.settings = s.settings;
+    TransferFunction1D clear;
+    clear.color = {{0, {1, 1, 1}}};
+    clear.opacity = {{0, 0.0}, {2000, 0.0}};
+    const Lut none = buildLut(TransferFunction(clear), s.lut.domain);
+    EXPECT_THROW(findBestViewpoint(s.volume, none, o), InputError);
+    ViewpointOptions bad = o;
+    bad.candidates = 0;
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, bad), InputError);
+    bad = o;
+    bad.gridSize = 2;
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, bad), InputError);
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, std::vector<SelectedFeature>{}, o),
+                 InputError);
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, {{Camera{}, Mask(64, 64)}}, o), InputError);
+    // The top-left corner shows only background: nothing visible to select.
+    EXPECT_THROW(
+        findBestViewpoint(s.volume, s.lut, {{Camera{}, rectangleMask(64, 64, {0, 0, 4, 4})}}, o),
+        InputError);
+}
+
+TEST(Viewpoint, SheetShowsTheRankedViewsInAGrid) {
+    Scene s;
+    ViewpointOptions o;
+    o.settings = s.settings;
+    o.candidates = 8;
+    const auto r = findBestViewpoint(s.volume, s.lut, o);
+    const Image sheet = viewpointSheet(s.volume, s.lut, r, 5, 32, 3, s.settings);
+    EXPECT_EQ(sheet.width, 3 * 32 + 2 * 4);
+    EXPECT_EQ(sheet.height, 2 * 32 + 4);
+    EXPECT_THROW(viewpointSheet(s.volume, s.lut, r, 0, 32, 3, s.settings), InputError);
+}
+
+}  // namespace
+}  // namespace tfs
