@@ -37,6 +37,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 include(cmake/TfsModule.cmake)
 
 add_subdirectory(engine)
+add_subdirectory(timeline)
 add_subdirectory(studio)
 
 if(TFS_BUILD_BENCH)

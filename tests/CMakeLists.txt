@@ -19,6 +19,7 @@ tfs_add_test_suite(similarity tfs_similarity)
 tfs_add_test_suite(optimize tfs_optimize)
 tfs_add_test_suite(edit tfs_edit)
 tfs_add_test_suite(selection tfs_selection)
+tfs_add_test_suite(timeline tfs_timeline)
 
 # End-to-end tests of the command-line tool (exit codes, messages, outputs).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

@@ -48,6 +48,8 @@ void addInfoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addEditCommand(CLI::App& app);
 void addSimilarityCommand(CLI::App& app);
+void addTweenCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 void addSelectCommand(CLI::App& app);
 void addViewpointCommand(CLI::App& app);
 

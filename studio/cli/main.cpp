@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     tfs::cli::addRenderCommand(app);
     tfs::cli::addEditCommand(app);
     tfs::cli::addSimilarityCommand(app);
+    tfs::cli::addTweenCommand(app);
+    tfs::cli::addCompareCommand(app);
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
     // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.

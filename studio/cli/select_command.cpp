@@ -83,8 +83,10 @@ struct Output {
         sub.add_flag("--json", json, "Machine-readable summary");
     }
 
-    /// Applies the post-processing, writes the files and prints a summary.
-    void write(const Image& image, Mask m, const Image& decorated, nlohmann::json info) const {
+    /// Applies the post-processing, writes the files and prints a summary. The overlay shows the
+    /// selection tinted with `marks` (strokes, clicks) painted on top, as the paper's figures do.
+    void write(const Image& image, Mask m, const std::vector<std::pair<Mask, Rgb8>>& marks,
+               nlohmann::json info) const {
         const auto combine = [&](const std::string& path, MaskOp op, const char* flag) {
             if (path.empty()) return;
             const Mask other = readMaskPng(path);
@@ -100,7 +102,11 @@ struct Output {
         if (invert) m = invertMask(m);
         if (feather < 0) throw InputError("--feather must be 0 or more pixels");
         if (m.count() == 0) throw InputError(mask, "the selection is empty; nothing written");
-        if (!overlay.empty()) writePng(overlay, maskOverlay(decorated.empty() ? image : decorated, m));
+        if (!overlay.empty()) {
+            Image shown = maskOverlay(image, m);
+            for (const auto& [marked, colour] : marks) shown = paintMask(shown, marked, colour);
+            writePng(overlay, shown);
+        }
         if (!size.empty()) {
             const auto [w, h] = parseSize(size);
             m = resizeMask(m, w, h);
@@ -176,11 +182,14 @@ Mask strokes(const Image& image, const std::string& png, const std::vector<std::
 
 void addLazy(CLI::App& parent) {
     auto a = std::make_shared<LazyArgs>();
-    CLI::App* sub = parent.add_subcommand("lazy", "Lazy snapping from foreground/background strokes");
+    CLI::App* sub =
+        parent.add_subcommand("lazy", "Lazy snapping from foreground/background strokes");
     sub->add_option("image", a->image, "The image the selection is made on (PNG)")->required();
-    sub->add_option("--fg", a->fg, "Foreground strokes: a PNG of the image's size, white = painted");
+    sub->add_option("--fg", a->fg,
+                    "Foreground strokes: a PNG of the image's size, white = painted");
     sub->add_option("--bg", a->bg, "Background strokes: a PNG of the image's size");
-    sub->add_option("--fg-stroke", a->fgStrokes, "A foreground polyline \"x,y;x,y;...\" (repeatable)");
+    sub->add_option("--fg-stroke", a->fgStrokes,
+                    "A foreground polyline \"x,y;x,y;...\" (repeatable)");
     sub->add_option("--bg-stroke", a->bgStrokes, "A background polyline (repeatable)");
     sub->add_option("--brush", a->brush, "Brush radius in pixels for --fg-stroke/--bg-stroke (3)");
     a->out.add_to(*sub);
@@ -195,10 +204,8 @@ void addLazy(CLI::App& parent) {
         const auto start = Clock::now();
         const Mask m = lazySnap(image, fg, bg);
         const double ms = msSince(start);
-        Image shown = paintMask(image, fg, kForegroundStroke);
-        shown = paintMask(shown, bg, kBackgroundStroke);
-        // The overlay shows the strokes over the tinted selection, as the paper's figures do.
-        a->out.write(image, m, shown, {{"tool", "lazy"}, {"milliseconds", ms}});
+        a->out.write(image, m, {{fg, kForegroundStroke}, {bg, kBackgroundStroke}},
+                     {{"tool", "lazy"}, {"milliseconds", ms}});
     });
 }
 
@@ -225,7 +232,7 @@ void addScissors(CLI::App& parent) {
         Mask dots(image.width, image.height);
         for (const auto& p : points)
             dots = combineMasks(dots, strokeMask(image.width, image.height, {p}, 2), MaskOp::Add);
-        a->out.write(image, m, paintMask(image, dots, kForegroundStroke),
+        a->out.write(image, m, {{dots, kForegroundStroke}},
                      {{"tool", "scissors"}, {"milliseconds", ms}, {"points", points.size()}});
     });
 }
@@ -245,7 +252,8 @@ double median(std::vector<double> v) {
 /// and mouse moves.
 void runBench(const BenchArgs& a) {
     if (a.size < 64 || a.size > 4096) throw InputError("--size must lie in 64..4096");
-    if (a.refinements < 1 || a.moves < 1) throw InputError("--refinements and --moves must be >= 1");
+    if (a.refinements < 1 || a.moves < 1)
+        throw InputError("--refinements and --moves must be >= 1");
     const int n = a.size, cx = n / 2, cy = n / 2 + n / 32, r = 3 * n / 10;
     Image image(n, n);
     Mask truth(n, n);
@@ -304,31 +312,34 @@ void runBench(const BenchArgs& a) {
     const Mask closed = scissors.closedMask();
     const double close = msSince(start);
     const double scissorsIoU = maskIoU(closed, truth);
-    const nlohmann::json j{
-        {"size", n},
-        {"lazy", {{"first_update_ms", lazyFirst},
-                  {"refinement_median_ms", median(refine)},
-                  {"refinement_max_ms", *std::max_element(refine.begin(), refine.end())},
-                  {"refinements", a.refinements},
-                  {"iou", lazyIoU}}},
-        {"scissors", {{"setup_ms", setup},
-                      {"click_median_ms", median(clicks)},
-                      {"move_median_ms", median(moves)},
-                      {"move_max_ms", *std::max_element(moves.begin(), moves.end())},
-                      {"close_ms", close},
-                      {"iou", scissorsIoU}}}};
+    const nlohmann::json j{{"size", n},
+                           {"lazy",
+                            {{"first_update_ms", lazyFirst},
+                             {"refinement_median_ms", median(refine)},
+                             {"refinement_max_ms", *std::max_element(refine.begin(), refine.end())},
+                             {"refinements", a.refinements},
+                             {"iou", lazyIoU}}},
+                           {"scissors",
+                            {{"setup_ms", setup},
+                             {"click_median_ms", median(clicks)},
+                             {"move_median_ms", median(moves)},
+                             {"move_max_ms", *std::max_element(moves.begin(), moves.end())},
+                             {"close_ms", close},
+                             {"iou", scissorsIoU}}}};
     if (a.json) {
         std::printf("%s\n", j.dump(2).c_str());
         return;
     }
-    std::printf("%dx%d\nlazy snapping: first update %.1f ms, refinement median %.1f ms (max %.1f, "
-                "%d updates), IoU %.3f\n",
-                n, n, lazyFirst, median(refine), j["lazy"]["refinement_max_ms"].get<double>(),
-                a.refinements, lazyIoU);
-    std::printf("scissors: set-up %.1f ms, click median %.1f ms, move median %.3f ms (max %.3f), "
-                "close %.1f ms, IoU %.3f\n",
-                setup, median(clicks), median(moves), j["scissors"]["move_max_ms"].get<double>(),
-                close, scissorsIoU);
+    std::printf(
+        "%dx%d\nlazy snapping: first update %.1f ms, refinement median %.1f ms (max %.1f, "
+        "%d updates), IoU %.3f\n",
+        n, n, lazyFirst, median(refine), j["lazy"]["refinement_max_ms"].get<double>(),
+        a.refinements, lazyIoU);
+    std::printf(
+        "scissors: set-up %.1f ms, click median %.1f ms, move median %.3f ms (max %.3f), "
+        "close %.1f ms, IoU %.3f\n",
+        setup, median(clicks), median(moves), j["scissors"]["move_max_ms"].get<double>(), close,
+        scissorsIoU);
 }
 
 void addBench(CLI::App& parent) {

@@ -46,9 +46,7 @@ SelectedFeature parseFeature(const std::string& text, double zoom) {
 }
 
 nlohmann::json toJson(const ViewScore& v) {
-    return {{"azimuth", v.camera.azimuth},
-            {"elevation", v.camera.elevation},
-            {"score", v.score}};
+    return {{"azimuth", v.camera.azimuth}, {"elevation", v.camera.elevation}, {"score", v.score}};
 }
 
 void run(const ViewpointArgs& a) {
@@ -57,8 +55,13 @@ void run(const ViewpointArgs& a) {
     std::vector<SelectedFeature> features;
     for (const auto& f : a.features) features.push_back(parseFeature(f, a.zoom));
     const Volume volume = loadVolume(a.volume, a.raw.layout());
-    const auto start = std::chrono::steady_clock::now();
+    const auto since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    auto start = std::chrono::steady_clock::now();
     const PreparedVolume prepared(volume);
+    const double prepareSeconds = since(start);
+    start = std::chrono::steady_clock::now();
     ViewpointOptions options;
     options.candidates = a.candidates;
     options.gridSize = a.grid;
@@ -69,12 +72,11 @@ void run(const ViewpointArgs& a) {
     const ViewpointResult result = features.empty()
                                        ? findBestViewpoint(prepared, lut, options)
                                        : findBestViewpoint(prepared, lut, features, options);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = since(start);
     if (!a.sheet.empty()) {
         const int count = a.sheetCount > 0 ? a.sheetCount : static_cast<int>(result.ranked.size());
-        writePng(a.sheet, viewpointSheet(prepared, lut, result, count, a.tile, a.columns,
-                                         options.settings));
+        writePng(a.sheet,
+                 viewpointSheet(prepared, lut, result, count, a.tile, a.columns, options.settings));
     }
     const ViewScore& best = result.best();
     if (a.json) {
@@ -84,6 +86,7 @@ void run(const ViewpointArgs& a) {
         j["candidates"] = ranked;
         j["features"] = features.size();
         j["seconds"] = seconds;
+        j["prepare_seconds"] = prepareSeconds;
         if (!a.sheet.empty()) j["sheet"] = a.sheet;
         std::printf("%s\n", j.dump(2).c_str());
         return;
@@ -95,8 +98,9 @@ void run(const ViewpointArgs& a) {
         std::printf("  #%d azimuth %.1f elevation %.1f score %.4f\n", i + 1,
                     result.ranked[i].camera.azimuth, result.ranked[i].camera.elevation,
                     result.ranked[i].score);
-    std::printf("(%zu candidates, %.2f s%s%s)\n", result.ranked.size(), seconds,
-                a.sheet.empty() ? "" : ", contact sheet ", a.sheet.c_str());
+    std::printf("(%zu candidates ranked in %.2f s after %.2f s preparing the volume%s%s)\n",
+                result.ranked.size(), seconds, prepareSeconds,
+                a.sheet.empty() ? "" : "; contact sheet ", a.sheet.c_str());
 }
 
 }  // namespace

@@ -160,6 +160,28 @@ TEST_F(EditTest, TargetsOverrideTheWeightAndCoherencePullsTowardsItsReference) {
     EXPECT_GE(pulled.terms[1].similarity, free.terms[1].similarity - 1e-12);
 }
 
+TEST_F(EditTest, FeatureSelectedInAnotherViewIsReRenderedFromTheCommonCamera) {
+    // The user selected the upper row (material A) on a view from above-behind; the edit sees the
+    // feature from the common front view: its source image shows A only, even though the source
+    // TF shows both materials.
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 5;
+    EditSource s = source("A+B seen from behind", both(), 1.0);
+    Camera behind;
+    behind.azimuth = 180;
+    s.camera = behind;
+    s.mask = rectangleMask(128, 128, {0, 0, 128, 60});  // upper row in that view too
+    r.operations.push_back({EditOp::Fuse, {s}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    EditSource onlyA = source("A", kA, 1.0);
+    EditRequest front = request();
+    front.optimizerSettings.maxGenerations = 1;
+    front.operations.push_back({EditOp::Fuse, {onlyA}});
+    const Image expected = runEdit(volume, front).sourceImages[0];
+    EXPECT_LT(compareImages(res.sourceImages[0], expected).meanAbs, 2.0);
+}
+
 TEST_F(EditTest, BadVotesAndMasksAreRejected) {
     EditRequest r = request();
     r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.5)}});

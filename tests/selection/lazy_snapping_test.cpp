@@ -30,6 +30,15 @@ TEST(LazySnapping, AFewStrokesRecoverTheDisk) {
     EXPECT_GE(maskIoU(m, s.truth), 0.9);
 }
 
+TEST(LazySnapping, OverlappingColoursStillSnap) {
+    // Disk and background means 40 levels apart with +-70 noise per channel: many single pixels
+    // look like the other side; the cut's smoothness term keeps the regions whole.
+    const auto s = test::diskScene(256, 120, 136, 70, {140, 120, 100}, {100, 100, 120}, 70, 7);
+    const Mask fg = strokes(256, {{{90, 130}, {150, 140}}, {{120, 100}, {115, 170}}});
+    const Mask bg = strokes(256, {{{10, 10}, {240, 20}}, {{230, 60}, {220, 240}}});
+    EXPECT_GE(maskIoU(lazySnap(s.image, fg, bg), s.truth), 0.9);
+}
+
 TEST(LazySnapping, MoreStrokesRefineIncrementally) {
     // The disk's right half is green, nearer the background's colour than the orange half: a
     // stroke on the orange half alone leaves the green half out; a second stroke on it adds it.

@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic images with a known object for the selection tests: a textured disk on a textured
 // background, seeded so every run sees the same pixels.
+#include <array>
 #include <cmath>
 #include <random>
 

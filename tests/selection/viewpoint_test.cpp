@@ -48,8 +48,8 @@ struct Scene {
         ViewpointOptions o;
         o.settings = settings;
         o.candidates = 200;
-        const auto r = f.empty() ? findBestViewpoint(volume, lut, o)
-                                 : findBestViewpoint(volume, lut, f, o);
+        const auto r =
+            f.empty() ? findBestViewpoint(volume, lut, o) : findBestViewpoint(volume, lut, f, o);
         double best = 1e9, score = 0;
         for (const auto& v : r.ranked) {
             const double a = angleDeg(toEye(v.camera), eye);
@@ -124,6 +124,24 @@ TEST(Viewpoint, BestViewOfTwoSpheresIsAcrossTheirAxis) {
     EXPECT_GT(across / nAcross, along / nAlong + 0.02);
 }
 
+TEST(Viewpoint, TwoDimensionalTfsRankAlike) {
+    Scene s;
+    TransferFunction2D tf;
+    const double g = 2.0 * s.volume.gradientMax();  // every gradient magnitude
+    tf.widgets = {{500, 400, g, 400, {1, 1, 1}, 0.8}, {1500, 400, g, 400, {1, 1, 1}, 0.8}};
+    const Lut lut = buildLut(TransferFunction(tf), s.volume.lutDomain(s.settings, true));
+    ViewpointOptions o;
+    o.settings = s.settings;
+    const auto r = findBestViewpoint(s.volume, lut, o);
+    const double offAxis = angleDeg(toEye(r.best().camera), {1, 0, 0});
+    EXPECT_GT(offAxis, 56.0);
+    EXPECT_LT(offAxis, 124.0);
+    // A LUT built for other settings (4096 value bins, these say 1024) is refused.
+    ViewpointOptions coarser = o;
+    coarser.settings.valueBins = 1024;
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, coarser), Error);
+}
+
 TEST(Viewpoint, AFeatureIsBestSeenFromItsOwnSide) {
     Scene s;
     // In the front view (+x to the right) sphere A (x = 0.27 n) fills the left half.
@@ -131,10 +149,16 @@ TEST(Viewpoint, AFeatureIsBestSeenFromItsOwnSide) {
     const double fromA = s.scoreFrom({-1, 0, 0}, {a});
     const double fromB = s.scoreFrom({1, 0, 0}, {a});  // A hides behind B
     EXPECT_GT(fromA, fromB + 0.05);
+    // The feature is A's half facing the front camera (+z): best seen from about there.
     ViewpointOptions o;
     o.settings = s.settings;
     const auto r = findBestViewpoint(s.volume, s.lut, {a}, o);
-    EXPECT_GT(angleDeg(toEye(r.best().camera), {1, 0, 0}), 60.0);
+    EXPECT_LT(angleDeg(toEye(r.best().camera), {0, 0, 1}), 40.0);
+    // A feature selected from the back is best seen from the back.
+    SelectedFeature back{Camera{}, rectangleMask(64, 64, {32, 0, 32, 64})};
+    back.camera.azimuth = 180;  // +x is now on the left: A is on the right
+    const auto rb = findBestViewpoint(s.volume, s.lut, {back}, o);
+    EXPECT_LT(angleDeg(toEye(rb.best().camera), {0, 0, -1}), 40.0);
 }
 
 TEST(Viewpoint, BadInputThrows) {
@@ -152,8 +176,7 @@ TEST(Viewpoint, BadInputThrows) {
     bad = o;
     bad.gridSize = 2;
     EXPECT_THROW(findBestViewpoint(s.volume, s.lut, bad), InputError);
-    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, std::vector<SelectedFeature>{}, o),
-                 InputError);
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, std::vector<SelectedFeature>{}, o), InputError);
     EXPECT_THROW(findBestViewpoint(s.volume, s.lut, {{Camera{}, Mask(64, 64)}}, o), InputError);
     // The top-left corner shows only background: nothing visible to select.
     EXPECT_THROW(

@@ -8,8 +8,10 @@
 #include "tfs/core/error.h"
 
 namespace tfs {
+namespace {
 
-void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
+// The folder `path` goes to, after checking it exists and `path` is not itself a folder.
+std::filesystem::path outputFolder(const std::filesystem::path& path) {
     namespace fs = std::filesystem;
     const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     std::error_code ec;
@@ -19,6 +21,15 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) 
                              (fs::exists(folder, ec) ? "' is not a folder" : "' does not exist"));
     if (fs::is_directory(path, ec))
         throw InputError(path.string(), "cannot write: a folder of that name exists");
+    return folder;
+}
+
+}  // namespace
+
+void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
+    namespace fs = std::filesystem;
+    const fs::path folder = outputFolder(path);
+    std::error_code ec;
     // A unique name in the same folder, so the final rename is atomic on one file system.
     std::random_device rd;
     std::string name = ".";  // built piecewise: GCC 12 warns (-Wrestrict) on the chained form
@@ -48,14 +59,8 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) 
 
 void checkWritable(const std::filesystem::path& path) {
     namespace fs = std::filesystem;
-    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    const fs::path folder = outputFolder(path);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-        throw InputError(path.string(),
-                         "cannot write: '" + folder.string() +
-                             (fs::exists(folder, ec) ? "' is not a folder" : "' does not exist"));
-    if (fs::is_directory(path, ec))
-        throw InputError(path.string(), "cannot write: a folder of that name exists");
     const fs::path probe = folder / ".tfs-write-check";
     {
         std::ofstream out(probe, std::ios::binary | std::ios::trunc);

@@ -22,7 +22,8 @@ cv::Mat strokeColours(const cv::Mat& bgr, const cv::Mat& labels, int which, int 
     std::vector<cv::Vec3f> samples;
     for (int y = 0; y < bgr.rows; ++y)
         for (int x = 0; x < bgr.cols; ++x)
-            if (labels.at<std::uint8_t>(y, x) == which) samples.emplace_back(bgr.at<cv::Vec3b>(y, x));
+            if (labels.at<std::uint8_t>(y, x) == which)
+                samples.emplace_back(bgr.at<cv::Vec3b>(y, x));
     // A regular subsample keeps k-means cheap on long strokes.
     if (samples.size() > kMaxClusterSamples) {
         const std::size_t stride = samples.size() / kMaxClusterSamples + 1;
@@ -139,8 +140,8 @@ const Mask& LazySnapping::update(const Mask& foreground, const Mask& background)
         initialLabels(s.bgr, labels, s.options.colourClusters);
         if (!s.started) {
             // GrabCut fits 5-component GMMs to each side: each needs that many pixels.
-            const int fgSide = cv::countNonZero(labels == cv::GC_FGD) +
-                               cv::countNonZero(labels == cv::GC_PR_FGD);
+            const int fgSide =
+                cv::countNonZero(labels == cv::GC_FGD) + cv::countNonZero(labels == cv::GC_PR_FGD);
             if (fgSide < kGmmComponents || w * h - fgSide < kGmmComponents)
                 throw InputError("strokes cover too few pixels (each side needs " +
                                  std::to_string(kGmmComponents) + ")");

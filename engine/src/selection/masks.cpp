@@ -66,9 +66,15 @@ Mask combineMasks(const Mask& a, const Mask& b, MaskOp op) {
     for (std::size_t i = 0; i < a.values.size(); ++i) {
         const int va = a.values[i], vb = b.values[i];
         switch (op) {
-            case MaskOp::Add: out.values[i] = std::uint8_t(std::max(va, vb)); break;
-            case MaskOp::Subtract: out.values[i] = std::uint8_t(std::min(va, 255 - vb)); break;
-            case MaskOp::Intersect: out.values[i] = std::uint8_t(std::min(va, vb)); break;
+            case MaskOp::Add:
+                out.values[i] = std::uint8_t(std::max(va, vb));
+                break;
+            case MaskOp::Subtract:
+                out.values[i] = std::uint8_t(std::min(va, 255 - vb));
+                break;
+            case MaskOp::Intersect:
+                out.values[i] = std::uint8_t(std::min(va, vb));
+                break;
         }
     }
     return out;
@@ -94,8 +100,8 @@ Mask featherMask(const Mask& mask, int radius) {
     for (int y = 0; y < mask.height; ++y)
         for (int x = 0; x < mask.width; ++x) {
             const std::size_t i = std::size_t(y) * mask.width + x;
-            const double s = hard.values[i] ? inside.at<float>(y, x) - 0.5
-                                            : -(outside.at<float>(y, x) - 0.5);
+            const double s =
+                hard.values[i] ? inside.at<float>(y, x) - 0.5 : -(outside.at<float>(y, x) - 0.5);
             const double v = 127.5 + 127.5 * s / radius;
             out.values[i] = std::uint8_t(std::lround(std::clamp(v, 0.0, 255.0)));
         }

@@ -7,7 +7,6 @@
 
 #include "tfs/core/error.h"
 #include "tfs/core/parallel.h"
-#include "tfs/render/visibility.h"
 #include "viewpoint_internal.h"
 
 namespace tfs {
@@ -44,15 +43,79 @@ double unitDistance(const PreparedVolume& volume, const RenderSettings& settings
     return std::min({s[0], s[1], s[2]});
 }
 
+/// Where a world point lands in a view of width x height pixels (the renderer's ray layout).
+std::array<double, 2> project(const CameraFrame& f, const std::array<double, 3>& p, int width,
+                              int height) {
+    const std::array<double, 3> rel{p[0] - f.position[0], p[1] - f.position[1],
+                                    p[2] - f.position[2]};
+    const auto dot = [&](const std::array<double, 3>& a) {
+        return rel[0] * a[0] + rel[1] * a[1] + rel[2] * a[2];
+    };
+    double u = dot(f.right), w = dot(f.up);
+    if (f.projection == Projection::Perspective) {
+        const double depth = dot(f.direction);
+        u /= depth;
+        w /= depth;
+    }
+    const double pixel = 2.0 * f.halfHeight / height;
+    return {u / pixel + width / 2.0 - 0.5, height / 2.0 - 0.5 - w / pixel};
+}
+
+/// Per coarse voxel, how much of it the user saw inside the feature's mask: its transmittance
+/// from the feature's camera where it projects into the mask (scaled by the mask's grey level),
+/// 0 elsewhere and where that transmittance is below kSeen.
+std::vector<float> featureWeights(const OpacityGrid& grid, const Volume& volume,
+                                  const SelectedFeature& feature) {
+    constexpr float kSeen = 0.05f;
+    const auto e = volume.extent();
+    const std::array<double, 3> centre{volume.origin[0] + e[0] / 2, volume.origin[1] + e[1] / 2,
+                                       volume.origin[2] + e[2] / 2};
+    const double radius = 0.5 * std::hypot(e[0], e[1], e[2]);
+    const CameraFrame frame = makeFrame(feature.camera, centre, radius);
+    // Perspective views are treated as parallel along the central ray (a coarse grid's worth).
+    const std::vector<float> seen = transmittance(grid, frame.direction);
+    const Mask& m = feature.mask;
+    std::vector<float> weight(grid.importance.size(), 0.0f);
+    for (int k = 0; k < grid.dims[2]; ++k)
+        for (int j = 0; j < grid.dims[1]; ++j)
+            for (int i = 0; i < grid.dims[0]; ++i) {
+                const std::size_t v = grid.index(i, j, k);
+                if (grid.importance[v] <= 0.0f || seen[v] < kSeen) continue;
+                const std::array<double, 3> p{grid.origin[0] + i * grid.spacing[0],
+                                              grid.origin[1] + j * grid.spacing[1],
+                                              grid.origin[2] + k * grid.spacing[2]};
+                const auto [x, y] = project(frame, p, m.width, m.height);
+                const int px = static_cast<int>(std::lround(x)),
+                          py = static_cast<int>(std::lround(y));
+                if (px < 0 || py < 0 || px >= m.width || py >= m.height) continue;
+                weight[v] = seen[v] * m.values[std::size_t(py) * m.width + px] / 255.0f;
+            }
+    return weight;
+}
+
 ViewpointResult rank(const PreparedVolume& volume, const Lut& lut,
-                     const std::vector<float>& membership, const ViewpointOptions& options) {
-    const OpacityGrid grid =
-        buildOpacityGrid(volume, lut, membership, unitDistance(volume, options.settings),
-                         options.gridSize, options.settings.threads);
-    if (std::none_of(grid.importance.begin(), grid.importance.end(),
-                     [](float w) { return w > 0.0f; }))
+                     const std::vector<SelectedFeature>& features,
+                     const ViewpointOptions& options) {
+    OpacityGrid grid = buildOpacityGrid(volume, lut, unitDistance(volume, options.settings),
+                                        options.gridSize, options.settings.threads);
+    const auto anyImportant = [&] {
+        return std::any_of(grid.importance.begin(), grid.importance.end(),
+                           [](float w) { return w > 0.0f; });
+    };
+    if (!anyImportant())
         throw InputError(volume.volume().source,
                          "the transfer function leaves every voxel transparent: no view to rank");
+    if (!features.empty()) {
+        std::vector<float> weight(grid.importance.size(), 0.0f);
+        for (std::size_t f = 0; f < features.size(); ++f) {
+            const auto w = featureWeights(grid, volume.volume(), features[f]);
+            if (std::none_of(w.begin(), w.end(), [](float x) { return x > 0.0f; }))
+                throw InputError("feature " + std::to_string(f + 1) +
+                                 ": nothing visible inside its mask");
+            for (std::size_t v = 0; v < weight.size(); ++v) weight[v] = std::max(weight[v], w[v]);
+        }
+        for (std::size_t v = 0; v < weight.size(); ++v) grid.importance[v] *= weight[v];
+    }
     ViewpointResult result;
     for (const Camera& c : sphereCandidates(options.candidates, options.zoom))
         result.ranked.push_back({c, 0.0});
@@ -109,22 +172,13 @@ ViewpointResult findBestViewpoint(const PreparedVolume& volume, const Lut& lut,
     checkOptions(options);
     checkDomain(volume, lut, options.settings);
     if (features.empty()) throw InputError("viewpoint: no features selected");
-    std::vector<float> membership(lut.rgba.size(), 0.0f);
     for (std::size_t f = 0; f < features.size(); ++f) {
-        const std::string what = "feature " + std::to_string(f + 1);
-        const Mask& mask = features[f].mask;
-        if (mask.empty() || mask.count() == 0) throw InputError(what + ": the mask selects nothing");
-        RenderSettings s = options.settings;
-        s.width = mask.width;
-        s.height = mask.height;
-        const auto contribution = visibleContribution(volume, lut, features[f].camera, s, &mask);
-        const Lut feature = restrictToVisible(lut, contribution);
-        bool any = false;
-        for (std::size_t c = 0; c < membership.size(); ++c)
-            if (feature.rgba[c][3] > 0.0f) membership[c] = 1.0f, any = true;
-        if (!any) throw InputError(what + ": nothing visible inside its mask");
+        const Mask& m = features[f].mask;
+        if (m.empty() || m.count() == 0)
+            throw InputError("feature " + std::to_string(f + 1) + ": the mask selects nothing");
+        (void)makeFrame(features[f].camera, {0, 0, 0}, 1.0);  // throws on a bad camera
     }
-    return rank(volume, lut, membership, options);
+    return rank(volume, lut, features, options);
 }
 
 }  // namespace tfs

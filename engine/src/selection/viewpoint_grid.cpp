@@ -20,8 +20,7 @@ float gradientMagnitude(const Volume& v, int i, int j, int k) {
         hi[axis] = std::min(v.dims[axis] - 1, hi[axis] + 1);
         const int steps = hi[axis] - lo[axis];
         if (steps == 0) return 0.0;
-        return (v.at(hi[0], hi[1], hi[2]) - v.at(lo[0], lo[1], lo[2])) /
-               (steps * v.spacing[axis]);
+        return (v.at(hi[0], hi[1], hi[2]) - v.at(lo[0], lo[1], lo[2])) / (steps * v.spacing[axis]);
     };
     const double gx = diff(0), gy = diff(1), gz = diff(2);
     return static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
@@ -29,9 +28,8 @@ float gradientMagnitude(const Volume& v, int i, int j, int k) {
 
 }  // namespace
 
-OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut,
-                             const std::vector<float>& membership, double unit, int gridSize,
-                             int threads) {
+OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, double unit,
+                             int gridSize, int threads) {
     const Volume& v = volume.volume();
     const LutDomain& dom = lut.domain;
     const int longest = *std::max_element(v.dims.begin(), v.dims.end());
@@ -40,6 +38,8 @@ OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut,
     for (int q = 0; q < 3; ++q) {
         g.dims[q] = (v.dims[q] + block - 1) / block;
         g.spacing[q] = v.spacing[q] * block;
+        // Blocks of full size: the last, partial one's centre is off by under half a block.
+        g.origin[q] = v.origin[q] + (block - 1) / 2.0 * v.spacing[q];
     }
     const std::size_t n = std::size_t(g.dims[0]) * g.dims[1] * g.dims[2];
     g.extinction.assign(n, 0.0f);
@@ -60,7 +60,7 @@ OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut,
                     count[c] += 1.0;
                     if (alpha <= 0.0f) continue;
                     ext[c] += -std::log(1.0 - alpha) / unit;
-                    imp[c] += alpha * (membership.empty() ? 1.0f : membership[cell]);
+                    imp[c] += alpha;
                 }
         for (std::size_t c = 0; c < ext.size(); ++c) {
             if (count[c] == 0) continue;
@@ -102,8 +102,7 @@ std::vector<float> transmittance(const OpacityGrid& grid, const std::array<doubl
                 double x = i, y = j, z = k, depth = 0.0;
                 while (depth < kHidden) {
                     x += step[0], y += step[1], z += step[2];
-                    if (x <= -1 || y <= -1 || z <= -1 || x >= d[0] || y >= d[1] || z >= d[2])
-                        break;
+                    if (x <= -1 || y <= -1 || z <= -1 || x >= d[0] || y >= d[1] || z >= d[2]) break;
                     depth += sigma(x, y, z) * h;
                 }
                 trans[v] = static_cast<float>(std::exp(-depth));

@@ -12,7 +12,8 @@ struct OpacityGrid {
     std::array<int, 3> dims{0, 0, 0};
     std::array<double, 3> spacing{1, 1, 1};  ///< mm per coarse voxel
     std::vector<float> extinction;           ///< mean of -ln(1 - alpha) / unit over the block, 1/mm
-    std::vector<float> importance;           ///< mean of alpha * membership over the block
+    std::vector<float> importance;           ///< mean of alpha over the block
+    std::array<double, 3> origin{0, 0, 0};   ///< world position of coarse voxel (0,0,0)'s centre
 
     [[nodiscard]] std::size_t index(int i, int j, int k) const {
         return (std::size_t(k) * dims[1] + j) * dims[0] + i;
@@ -20,11 +21,9 @@ struct OpacityGrid {
 };
 
 /// Classifies every voxel through the LUT and averages into blocks so that the longest axis has
-/// about `gridSize` voxels. `membership` (one per LUT cell, 0..1) weights the importance; empty
-/// means 1 everywhere. `unit` is the distance the LUT's opacities are given for (mm).
-OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut,
-                             const std::vector<float>& membership, double unit, int gridSize,
-                             int threads);
+/// about `gridSize` voxels. `unit` is the distance the LUT's opacities are given for (mm).
+OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, double unit,
+                             int gridSize, int threads);
 
 /// Transmittance from a camera looking along `direction` (unit) to each important coarse voxel's
 /// centre (1 for the others).

@@ -10,7 +10,7 @@ namespace tfs {
 
 using Rgb8 = std::array<std::uint8_t, 3>;
 
-inline constexpr Rgb8 kForegroundStroke{255, 220, 0};  ///< yellow
+inline constexpr Rgb8 kForegroundStroke{255, 220, 0};   ///< yellow
 inline constexpr Rgb8 kBackgroundStroke{40, 110, 255};  ///< blue
 
 /// The image with selected pixels blended toward `tint` by opacity * value / 255 and the

@@ -57,10 +57,11 @@ Camera cameraFromDirection(const std::array<double, 3>& towardCamera, double zoo
 ViewpointResult findBestViewpoint(const PreparedVolume& volume, const Lut& lut,
                                   const ViewpointOptions& options = {});
 
-/// Ranks them for the selected features only: voxels classified into the LUT cells visible
-/// inside the features' masks (tfs::visibleContribution, tfs::restrictToVisible) are the
-/// important ones; every voxel still occludes. Throws InputError as above, on an empty feature
-/// list or mask, or a feature that selects nothing visible.
+/// Ranks them for the selected features only: the important voxels are those the user saw in a
+/// feature's mask (w_j scaled by the voxel's transmittance from the feature's camera where it
+/// projects into the mask; 0 elsewhere), so a feature is a place, not just a range of values;
+/// every voxel still occludes. Throws InputError as above, on an empty feature list or mask, a
+/// bad feature camera, or a feature that shows nothing visible.
 ViewpointResult findBestViewpoint(const PreparedVolume& volume, const Lut& lut,
                                   const std::vector<SelectedFeature>& features,
                                   const ViewpointOptions& options = {});

@@ -1,0 +1,69 @@
+// `tfstudio-cli compare PROJECT.json -o OUTDIR`: the same keyframes tweened linearly and by
+// similarity, each into its own folder, with both metric sets and a plot of the frame changes.
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+#include "tfs/timeline/export.h"
+#include "tfs/timeline/lod.h"
+
+namespace tfs::cli {
+namespace {
+
+struct CompareArgs {
+    std::string project;
+    timeline::RunChoices choices;
+};
+
+void run(const CompareArgs& a) {
+    (void)timeline::runOptions(a.choices, {});
+    timeline::Animation animation = timeline::loadProject(a.project);
+    const PreparedVolume volume(loadVolume(animation.volume));
+    timeline::SequenceOptions options = timeline::runOptions(a.choices, animation.volume);
+    timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
+    const std::filesystem::path out = a.choices.outDir;
+    nlohmann::json summary;
+    std::vector<timeline::ExportSummary> runs;
+    for (auto method : {timeline::TweenMethod::Linear, timeline::TweenMethod::Similarity}) {
+        options.method = method;
+        const std::string name = timeline::toString(method);
+        runs.push_back(timeline::exportAnimation(volume, animation, options, out / name));
+        const auto& m = runs.back().metrics;
+        summary[name] = {{"non_uniformity", m.nonUniformity},
+                         {"mean_target_error", m.meanTargetError},
+                         {"monotone", m.monotone},
+                         {"seconds", runs.back().seconds}};
+        std::printf("%-10s non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n", name.c_str(),
+                    m.nonUniformity, m.meanTargetError, m.monotone ? "monotone" : "NOT monotone",
+                    runs.back().seconds);
+    }
+    writeFileAtomic(out / "compare.json", summary.dump(2) + "\n");
+    // Orange: linear, green: similarity (mean delta E between consecutive frames).
+    writePng(out / "change.png", timeline::changePlot({&runs[0].metrics, &runs[1].metrics}));
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app) {
+    auto a = std::make_shared<CompareArgs>();
+    CLI::App* sub =
+        app.add_subcommand("compare", "Tween a project linearly and by similarity; compare");
+    timeline::RunChoices& c = a->choices;
+    sub->add_option("project", a->project, "Animation project (JSON)")->required();
+    sub->add_option("-o,--out", c.outDir, "Output folder (linear/, similarity/, compare.json)")
+        ->required();
+    sub->add_option("--seed", c.seed, "GA seed (default 1)");
+    sub->add_option("--generations", c.generations, "GA generations per frame (default 100)");
+    sub->add_option("--population", c.population, "GA population (default 50)");
+    sub->add_option("--coherence", c.coherence, "Pull towards the previous frame's TF (0.5)");
+    sub->add_flag("--no-warm-start", c.noWarmStart, "Do not seed a frame with the previous TF");
+    sub->add_flag("--literal-targets", c.literalTargets,
+                  "Aim at S = alpha (the paper) instead of the reachable range");
+    sub->add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
+    sub->callback([a] { run(*a); });
+}
+
+}  // namespace tfs::cli

@@ -1,0 +1,53 @@
+// `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear] [--seed N]` renders an
+// animation project (docs/timeline.md): frames, their TFs, display durations and metrics.
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_common.h"
+#include "tfs/core/error.h"
+#include "tfs/timeline/export.h"
+#include "tfs/timeline/lod.h"
+
+namespace tfs::cli {
+namespace {
+
+struct TweenArgs {
+    std::string project;
+    timeline::RunChoices choices;
+};
+
+void run(const TweenArgs& a) {
+    // Flags first: a typo must not cost a volume load.
+    (void)timeline::runOptions(a.choices, {});
+    timeline::Animation animation = timeline::loadProject(a.project);
+    const PreparedVolume volume(loadVolume(animation.volume));
+    const auto options = timeline::runOptions(a.choices, animation.volume);
+    timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
+    const auto s = timeline::exportAnimation(volume, animation, options, a.choices.outDir);
+    std::printf("%zu frames, non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n",
+                s.sequence.frames.size(), s.metrics.nonUniformity, s.metrics.meanTargetError,
+                s.metrics.monotone ? "monotone" : "NOT monotone", s.seconds);
+}
+
+}  // namespace
+
+void addTweenCommand(CLI::App& app) {
+    auto a = std::make_shared<TweenArgs>();
+    CLI::App* sub = app.add_subcommand("tween", "Render the frames of an animation project");
+    timeline::RunChoices& c = a->choices;
+    sub->add_option("project", a->project, "Animation project (JSON)")->required();
+    sub->add_option("-o,--out", c.outDir, "Output folder")->required();
+    sub->add_option("--method", c.method, "similarity or linear: overrides every segment");
+    sub->add_option("--pace", c.pace, "alpha (default; even pacing is not implemented yet)");
+    sub->add_option("--seed", c.seed, "GA seed (default 1)");
+    sub->add_option("--generations", c.generations, "GA generations per frame (default 100)");
+    sub->add_option("--population", c.population, "GA population (default 50)");
+    sub->add_option("--coherence", c.coherence, "Pull towards the previous frame's TF (0.5)");
+    sub->add_flag("--no-warm-start", c.noWarmStart, "Do not seed a frame with the previous TF");
+    sub->add_flag("--literal-targets", c.literalTargets,
+                  "Aim at S = alpha (the paper) instead of the reachable range");
+    sub->add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
+    sub->callback([a] { run(*a); });
+}
+
+}  // namespace tfs::cli

@@ -1,0 +1,102 @@
+// The project file: round trip, relative paths, versioning and one-line errors naming the field.
+#include "tfs/timeline/project.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "test_paths.h"
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+#include "tfs/tf/tf_io.h"
+
+namespace tfs::timeline {
+namespace {
+
+TransferFunction1D band(double lo, double hi) {
+    TransferFunction1D tf;
+    tf.color = {{lo, {1, 0.5f, 0.25f}}, {hi, {1, 0.5f, 0.25f}}};
+    tf.opacity = {{lo, 0.0}, {lo + 50, 0.9}, {hi - 50, 0.9}, {hi, 0.0}};
+    return tf;
+}
+
+class ProjectTest : public ::testing::Test {
+  protected:
+    std::filesystem::path dir = test::scratchDir();
+    void SetUp() override {
+        std::filesystem::create_directories(dir / "tf");
+        saveTransferFunction(dir / "tf" / "a.json", band(300, 900));
+        saveTransferFunction(dir / "tf" / "b.json", band(1100, 1700));
+    }
+    std::string text(const std::string& extra = "", const std::string& frames = "10",
+                     const std::string& version = "1") const {
+        return R"({ "version": )" + version + R"(, "volume": "data/ct.nhdr",
+          "camera": {"azimuth": 30, "elevation": 15, "zoom": 1.5}, "size": [96, 64], "fps": 24,
+          "keyframes": [ {"tf": "tf/a.json", "hold": 1.0, "role": "context"},
+                         {"tf": "tf/b.json", "hold": 0.5, "role": "focus", "label": "bone"},
+                         {"tf": "tf/a.json"} ],
+          "segments": [ {"method": "similarity", "frames": )" +
+               frames + R"(}, {"method": "linear", "frames": 4, "easing": "smoothstep"} ])" +
+               extra + "}";
+    }
+    std::string error(const std::string& json) const {
+        try {
+            parseProject(json, dir, "p.json");
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "no error";
+    }
+};
+
+TEST_F(ProjectTest, ReadsTheIssueFormAndRoundTrips) {
+    const Animation a = parseProject(text(R"(, "lod": [{"merge": [0, 1], "votes": [0.3, 0.7]}],
+                "fisheye": {"focus": 1, "distortion": 2.5})"),
+                                     dir, "p.json");
+    EXPECT_EQ(a.volume, dir / "data" / "ct.nhdr");
+    EXPECT_EQ(a.width, 96);
+    EXPECT_EQ(a.height, 64);
+    EXPECT_DOUBLE_EQ(a.fps, 24);
+    EXPECT_DOUBLE_EQ(a.camera.zoom, 1.5);
+    ASSERT_EQ(a.keyframes.size(), 3u);
+    EXPECT_EQ(a.keyframes[1].role, Role::Focus);
+    EXPECT_EQ(a.keyframes[1].label, "bone");
+    EXPECT_EQ(a.keyframes[0].label, "a");
+    EXPECT_EQ(a.segments[1].method, TweenMethod::Linear);
+    EXPECT_EQ(a.segments[1].easing, Easing::Smoothstep);
+    ASSERT_EQ(a.lod.size(), 1u);
+    EXPECT_DOUBLE_EQ(a.lod[0].votes[1], 0.7);
+    ASSERT_TRUE(a.fisheye);
+    EXPECT_EQ(a.fisheye->focus, 1);
+
+    Animation b = a;
+    b.keyframes[2].tfPath.clear();  // written inline
+    saveProject(dir / "copy.json", b);
+    const Animation c = loadProject(dir / "copy.json");
+    EXPECT_EQ(c.volume, a.volume);
+    EXPECT_EQ(c.keyframes[0].tfPath, a.keyframes[0].tfPath);
+    EXPECT_TRUE(c.keyframes[2].tfPath.empty());
+    EXPECT_EQ(serializeTransferFunction(c.keyframes[2].tf),
+              serializeTransferFunction(a.keyframes[2].tf));
+    EXPECT_EQ(serializeProject(c, dir), serializeProject(b, dir));
+    EXPECT_NE(readFile(dir / "copy.json").find("\"tf/a.json\""), std::string::npos);
+}
+
+TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
+    EXPECT_NE(error(text(R"(, "lod": [{"merge": [1, 3], "votes": [0.5, 0.5]}])"))
+                  .find("lod[0].merge: keyframe index 3 out of range"),
+              std::string::npos);
+    EXPECT_NE(error(text(R"(, "fisheye": {"focus": 5})")).find("fisheye.focus"), std::string::npos);
+    EXPECT_NE(error(text("", "0")).find("segments[0].frames: must be >= 1"), std::string::npos);
+    EXPECT_NE(error(text("", "10", "2")).find("made by a newer tfstudio"), std::string::npos);
+    std::filesystem::remove(dir / "tf" / "b.json");
+    const std::string missing = error(text());
+    EXPECT_NE(missing.find("p.json: keyframes[1].tf"), std::string::npos) << missing;
+    EXPECT_NE(missing.find("not found"), std::string::npos) << missing;
+    EXPECT_EQ(missing.find('\n'), std::string::npos);
+    EXPECT_NE(error("{").find("not valid JSON"), std::string::npos);
+    EXPECT_THROW(loadProject(dir / "absent.json"), InputError);
+}
+
+}  // namespace
+}  // namespace tfs::timeline

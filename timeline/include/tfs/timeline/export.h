@@ -1,0 +1,52 @@
+#pragma once
+// Writing a tweened animation to a folder: what `tfstudio-cli tween` and `compare` produce.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tfs/timeline/sequence_metrics.h"
+#include "tfs/timeline/tween.h"
+
+namespace tfs::timeline {
+
+/// Per-frame display durations (seconds): 1 / fps per frame plus each keyframe's hold, then the
+/// animation's fisheye warp (total kept) when it has one.
+std::vector<double> frameDurations(const Animation& animation, const Sequence& sequence);
+
+struct ExportSummary {
+    Sequence sequence;
+    SequenceMetrics metrics;
+    std::vector<double> durations;
+    double seconds = 0;  ///< tweening, wall clock
+};
+
+/// Tweens `animation` (LOD already applied) and writes into `out` (created if missing):
+/// frame_0000.png ..., frame_0000.tf.json ..., durations.json, metrics.json and similarity.png
+/// (S to the previous / next keyframe, red / blue, beside their targets, dashed). Throws
+/// InputError (unwritable folder, the edits) and what tweenAnimation throws.
+ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& animation,
+                              const SequenceOptions& options, const std::filesystem::path& out);
+
+/// What the command line chooses for a tween or comparison run, before it becomes options.
+struct RunChoices {
+    std::string outDir, method, pace = "alpha";
+    std::optional<std::uint64_t> seed;
+    std::optional<int> generations, population;
+    double coherence = 0.5;
+    bool noWarmStart = false, literalTargets = false, noCache = false;
+};
+
+/// Options for a run: the cache in OUTDIR/.cache unless noCache. Throws InputError naming the
+/// flag for an unknown method, a pace other than alpha (even pacing is not implemented) or a
+/// negative coherence.
+SequenceOptions runOptions(const RunChoices& choices, const std::filesystem::path& volume);
+
+/// The volume's identity for the tween cache: its path, byte size and modification time.
+std::string volumeKey(const std::filesystem::path& volume);
+
+/// Plot of the consecutive-frame change (mean delta E) of several runs, one colour each.
+Image changePlot(const std::vector<const SequenceMetrics*>& runs);
+
+}  // namespace tfs::timeline

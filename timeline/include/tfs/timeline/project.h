@@ -1,0 +1,85 @@
+#pragma once
+// An animation as data (paper section 7.2): keyframe TFs, the segments that tween between them,
+// LOD merges, the fisheye time warp and the render settings, read from and written to the JSON
+// project file documented in docs/formats.md ("## Timeline").
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tfs/core/camera.h"
+#include "tfs/tf/transfer_function.h"
+
+namespace tfs::timeline {
+
+/// The project format version this build writes; newer files are refused.
+inline constexpr int kProjectVersion = 1;
+
+enum class Role { Context, Focus };
+enum class TweenMethod { Linear, Similarity };
+enum class Easing { Linear, Smoothstep, EaseIn, EaseOut };
+
+const char* toString(Role role);
+const char* toString(TweenMethod method);
+const char* toString(Easing easing);
+/// Throw InputError naming `what` for an unknown name.
+TweenMethod parseMethod(const std::string& name, const std::string& what);
+Easing parseEasing(const std::string& name, const std::string& what);
+
+struct Keyframe {
+    TransferFunction tf;
+    std::filesystem::path tfPath;  ///< where tf came from; empty = written inline
+    std::optional<Camera> camera;  ///< empty = the animation's camera
+    double hold = 0.0;             ///< seconds the keyframe stays on screen beyond one frame
+    Role role = Role::Context;
+    std::string label;
+};
+
+/// The tween from keyframe k to k + 1. `frames` is the paper's N: steps i = 0..N with i = 0 the
+/// first keyframe and i = N the second, so the segment holds N - 1 in-betweens.
+struct Segment {
+    TweenMethod method = TweenMethod::Similarity;
+    int frames = 10;
+    Easing easing = Easing::Linear;
+};
+
+struct LodMerge {
+    std::vector<int> merge;     ///< successive keyframe indices, ascending
+    std::vector<double> votes;  ///< one per merged keyframe, in [0, 1]
+};
+
+struct Fisheye {
+    int focus = 0;            ///< keyframe index (in the project's original list)
+    double distortion = 3.0;  ///< Sarkar & Brown's d >= 0; 0 = no warp
+};
+
+struct Animation {
+    std::filesystem::path volume;  ///< absolute once loaded
+    Camera camera;
+    int width = 256, height = 256;
+    double fps = 30.0;
+    std::vector<Keyframe> keyframes;
+    std::vector<Segment> segments;  ///< keyframes.size() - 1 of them
+    std::vector<LodMerge> lod;
+    std::optional<Fisheye> fisheye;
+};
+
+/// Checks the structure: >= 2 keyframes, one segment per pair, frames >= 1, positive size and
+/// fps, hold >= 0, lod runs of successive in-range indices with one vote each in [0, 1] and no
+/// overlap, fisheye focus in range and distortion >= 0. Throws InputError "<what>: <field>: ...".
+void validate(const Animation& animation, const std::string& what);
+
+/// Reads a project. Relative paths (volume, TF files) are resolved against the project's folder;
+/// TFs are loaded. Throws InputError naming the project and the field: missing or corrupt file,
+/// a version newer than kProjectVersion ("made by a newer tfstudio"), a missing TF file, and
+/// whatever validate() rejects.
+Animation loadProject(const std::filesystem::path& path);
+/// Parses project JSON text; `folder` resolves relative paths. Throws as loadProject.
+Animation parseProject(const std::string& json, const std::filesystem::path& folder,
+                       const std::string& what);
+/// Serialises; paths are written relative to `folder` (TFs without a path inline).
+std::string serializeProject(const Animation& animation, const std::filesystem::path& folder);
+/// Validates, then writes atomically. Throws InputError (invalid, or not writable).
+void saveProject(const std::filesystem::path& path, const Animation& animation);
+
+}  // namespace tfs::timeline

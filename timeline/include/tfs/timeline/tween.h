@@ -1,0 +1,86 @@
+#pragma once
+// Tweening between keyframes (paper 7.2.1). Linear: interpolated TFs. Similarity: every
+// in-between is a blend edit of the two keyframes solved by the GA, with the measures that make
+// it usable on real data: alphas mapped onto the reachable similarity range, frames solved in
+// order with a warm start and a coherence term, a monotonicity check, and a content-hash cache.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tfs/core/image.h"
+#include "tfs/optimize/optimizer.h"
+#include "tfs/render/renderer.h"
+#include "tfs/timeline/project.h"
+
+namespace tfs::timeline {
+
+struct TweenOptions {
+    std::string metric = "contour";
+    OptimizerSettings optimizer;  ///< per in-between frame
+    /// Target S_k = floor_k + a_k (1 - floor_k), floor_k = S of the other keyframe against k;
+    /// false = the paper's literal targets S_k = a_k.
+    bool mapTargets = true;
+    bool warmStart = true;         ///< seed each frame's GA with the previous frame's TF
+    double coherenceWeight = 0.5;  ///< pull towards the previous frame's TF; 0 = off
+    /// Allowed rise of S to the first keyframe (and fall of S to the second) from one frame to
+    /// the next before the frame is re-solved (coherence x 4), then held at the previous frame.
+    double monotoneTolerance = 0.02;
+    std::filesystem::path cacheDir;  ///< where solved segments are kept; empty = no cache
+    /// Identity of the volume in the cache key (e.g. path, size and mtime of the file).
+    std::string volumeKey;
+};
+
+struct Frame {
+    TransferFunction tf;
+    Camera camera;
+    Image image;
+    int segment = 0;  ///< the segment this frame belongs to
+    int step = 0;     ///< i in 0..N (0 = the segment's first keyframe, N = its second)
+    int steps = 1;    ///< N
+    bool keyframe = false;
+    double alpha = 0;  ///< eased i / N: the second keyframe's share
+    /// What the frame aimed at: S to the segment's first / second keyframe (linear tweens: the
+    /// ideal ramps 1 - alpha and alpha).
+    double target1 = 1, target2 = 0;
+    std::string note;  ///< similarity: "solved", "re-solved" or "held" (monotonicity fix)
+};
+
+struct SegmentTween {
+    std::vector<Frame> inBetweens;  ///< steps 1..N-1
+    double floor1 = 0, floor2 = 0;  ///< S of keyframe 2 against 1, of 1 against 2
+    bool cacheHit = false;
+    int resolved = 0, held = 0;  ///< frames the monotonicity fix touched
+    double seconds = 0;          ///< wall clock, the solve or the cache read and re-render
+    std::string cacheKey;        ///< hex content hash (empty without a cache)
+};
+
+/// Tweens one segment from p1 to p2. `camera` is the animation's (keyframe cameras override it
+/// and are interpolated); `render` gives the image size. Throws InputError from the edit (e.g. a
+/// keyframe image without edges) or for an unwritable cache folder.
+SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, const Keyframe& p2,
+                          const Segment& segment, const Camera& camera,
+                          const RenderSettings& render, const TweenOptions& options);
+
+struct SequenceOptions {
+    TweenOptions tween;
+    std::optional<TweenMethod> method;  ///< overrides every segment's method
+};
+
+struct Sequence {
+    std::vector<Frame> frames;  ///< keyframe 0, then each segment's in-betweens and keyframe
+    std::vector<SegmentTween> segments;
+};
+
+/// Tweens every segment of the animation (LOD merges are not applied here: see lod.h).
+Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation,
+                        const SequenceOptions& options);
+
+/// The render settings of an animation's frames (its size; the engine's defaults otherwise).
+RenderSettings renderSettings(const Animation& animation);
+
+/// FNV-1a 64 of the text, as 16 hex digits.
+std::string contentHash(const std::string& text);
+
+}  // namespace tfs::timeline

@@ -1,0 +1,138 @@
+#include "tfs/timeline/export.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+#include "tfs/tf/tf_io.h"
+#include "tfs/timeline/fisheye.h"
+
+namespace tfs::timeline {
+
+std::vector<double> frameDurations(const Animation& a, const Sequence& seq) {
+    std::vector<double> base, positions;
+    double focusPosition = 0;
+    std::size_t key = 0;
+    for (std::size_t j = 0; j < seq.frames.size(); ++j) {
+        double d = 1.0 / a.fps;
+        if (seq.frames[j].keyframe) {
+            if (key < a.keyframes.size()) d += a.keyframes[key].hold;
+            if (a.fisheye && static_cast<std::size_t>(a.fisheye->focus) == key)
+                focusPosition = static_cast<double>(j);
+            ++key;
+        }
+        base.push_back(d);
+        positions.push_back(static_cast<double>(j));
+    }
+    if (!a.fisheye) return base;
+    const double total = std::accumulate(base.begin(), base.end(), 0.0);
+    return fisheyeDurations(base, positions, focusPosition, a.fisheye->distortion, total);
+}
+
+namespace {
+
+std::string frameName(std::size_t j, const char* suffix) {
+    char name[48];
+    std::snprintf(name, sizeof name, "frame_%04zu%s", j, suffix);
+    return name;
+}
+
+}  // namespace
+
+ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& animation,
+                              const SequenceOptions& options, const std::filesystem::path& out) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    checkWritable(out / "metrics.json");
+    ExportSummary s;
+    const auto start = std::chrono::steady_clock::now();
+    s.sequence = tweenAnimation(volume, animation, options);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.metrics = measure(s.sequence, options.tween.metric, options.tween.monotoneTolerance);
+    s.durations = frameDurations(animation, s.sequence);
+    for (std::size_t j = 0; j < s.sequence.frames.size(); ++j) {
+        writePng(out / frameName(j, ".png"), s.sequence.frames[j].image);
+        saveTransferFunction(out / frameName(j, ".tf.json"), s.sequence.frames[j].tf);
+    }
+    nlohmann::json durations{
+        {"fps", animation.fps},
+        {"total", std::accumulate(s.durations.begin(), s.durations.end(), 0.0)},
+        {"durations", s.durations}};
+    writeFileAtomic(out / "durations.json", durations.dump(2) + "\n");
+    nlohmann::json m = nlohmann::json::parse(metricsJson(s.metrics));
+    m["tween_seconds"] = s.seconds;
+    nlohmann::json segments = nlohmann::json::array();
+    for (const SegmentTween& t : s.sequence.segments)
+        segments.push_back({{"floor_prev", t.floor1},
+                            {"floor_next", t.floor2},
+                            {"cache_hit", t.cacheHit},
+                            {"re_solved", t.resolved},
+                            {"held", t.held},
+                            {"seconds", t.seconds}});
+    m["segments"] = segments;
+    writeFileAtomic(out / "metrics.json", m.dump(2) + "\n");
+    std::vector<double> s1, s2, t1, t2;
+    for (const FrameMetrics& f : s.metrics.frames) {
+        s1.push_back(f.s1);
+        s2.push_back(f.s2);
+        t1.push_back(f.target1);
+        t2.push_back(f.target2);
+    }
+    writePng(out / "similarity.png", plot({{t1, {240, 150, 150}, true},
+                                           {t2, {150, 150, 240}, true},
+                                           {s1, {200, 30, 30}, false},
+                                           {s2, {30, 30, 200}, false}},
+                                          0.0, 1.0));
+    return s;
+}
+
+SequenceOptions runOptions(const RunChoices& c, const std::filesystem::path& volume) {
+    SequenceOptions o;
+    if (!c.method.empty()) o.method = parseMethod(c.method, "--method");
+    if (c.pace == "even") throw InputError("--pace", "even pacing is not implemented yet");
+    if (c.pace != "alpha")
+        throw InputError("--pace", "unknown pace '" + c.pace + "' (expected alpha or even)");
+    if (!(c.coherence >= 0)) throw InputError("--coherence", "must be >= 0");
+    if (c.seed) o.tween.optimizer.seed = *c.seed;
+    if (c.generations) o.tween.optimizer.maxGenerations = *c.generations;
+    if (c.population) o.tween.optimizer.population = *c.population;
+    o.tween.coherenceWeight = c.coherence;
+    o.tween.warmStart = !c.noWarmStart;
+    o.tween.mapTargets = !c.literalTargets;
+    if (!c.noCache) o.tween.cacheDir = std::filesystem::path(c.outDir) / ".cache";
+    o.tween.volumeKey = volumeKey(volume);
+    return o;
+}
+
+std::string volumeKey(const std::filesystem::path& volume) {
+    if (volume.empty()) return {};
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(volume, ec);
+    const auto time = std::filesystem::last_write_time(volume, ec);
+    return std::filesystem::absolute(volume).lexically_normal().string() + "|" +
+           std::to_string(ec ? 0 : size) + "|" +
+           std::to_string(ec ? 0 : time.time_since_epoch().count());
+}
+
+Image changePlot(const std::vector<const SequenceMetrics*>& runs) {
+    static const std::array<std::array<std::uint8_t, 3>, 4> colours{
+        {{230, 120, 0}, {0, 150, 60}, {120, 0, 180}, {0, 0, 0}}};
+    std::vector<PlotSeries> series;
+    double top = 0;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        PlotSeries p;
+        p.rgb = colours[r % colours.size()];
+        for (std::size_t j = 1; j < runs[r]->frames.size(); ++j) {
+            p.values.push_back(runs[r]->frames[j].labChange);
+            top = std::max(top, runs[r]->frames[j].labChange);
+        }
+        series.push_back(p);
+    }
+    return plot(series, 0.0, top > 0 ? top * 1.05 : 1.0);
+}
+
+}  // namespace tfs::timeline

@@ -1,0 +1,271 @@
+// Segment tweening. The similarity tween solves its in-betweens in order because each frame's
+// warm start, coherence reference and monotonicity bound are the frame before it.
+#include "tfs/timeline/tween.h"
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tfs/core/atomic_file.h"
+#include "tfs/core/error.h"
+#include "tfs/edit/edit.h"
+#include "tfs/similarity/metric.h"
+#include "tfs/tf/tf_io.h"
+#include "tfs/timeline/interpolate.h"
+
+namespace tfs::timeline {
+
+using nlohmann::json;
+
+std::string contentHash(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char out[17];
+    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+    return out;
+}
+
+RenderSettings renderSettings(const Animation& animation) {
+    RenderSettings s;
+    s.width = animation.width;
+    s.height = animation.height;
+    return s;
+}
+
+namespace {
+
+std::string cameraText(const Camera& c) {
+    std::ostringstream o;
+    o.precision(17);
+    o << c.azimuth << ',' << c.elevation << ',' << c.roll << ',' << c.zoom << ','
+      << static_cast<int>(c.projection) << ',' << c.viewAngle;
+    return o.str();
+}
+
+std::string cacheKeyText(const Keyframe& p1, const Keyframe& p2, const Segment& seg,
+                         const Camera& camera, const RenderSettings& r, const TweenOptions& o) {
+    std::ostringstream k;
+    k.precision(17);
+    const OptimizerSettings& g = o.optimizer;
+    k << "tfstudio-tween-1\n"
+      << o.volumeKey << '\n'
+      << serializeTransferFunction(p1.tf) << serializeTransferFunction(p2.tf)
+      << cameraText(p1.camera.value_or(camera)) << ';' << cameraText(p2.camera.value_or(camera))
+      << ';' << cameraText(camera) << '\n'
+      << r.width << 'x' << r.height << ',' << r.samplesPerVoxel << ',' << r.opacityUnitDistance
+      << ',' << r.valueBins << ',' << r.gradientBins << ',' << r.shading.enabled << '\n'
+      << seg.frames << ',' << static_cast<int>(seg.easing) << '\n'
+      << o.metric << ',' << o.mapTargets << ',' << o.warmStart << ',' << o.coherenceWeight << ','
+      << o.monotoneTolerance << '\n'
+      << g.population << ',' << g.crossover << ',' << g.mutation << ',' << g.mutationScale << ','
+      << g.maxGenerations << ',' << g.elitism << ',' << g.stallGenerations << ',' << g.tolerance
+      << ',' << g.seed << '\n';
+    return k.str();
+}
+
+EditSource source(const Keyframe& kf, double alpha, double target) {
+    EditSource s;
+    s.label = kf.label;
+    s.tf = kf.tf;
+    s.weight = alpha;
+    s.target = target;
+    s.camera = kf.camera;
+    return s;
+}
+
+double termSimilarity(const EditResult& r, std::size_t src) {
+    for (const auto& t : r.terms)
+        if (t.source == src) return t.similarity;
+    throw Error("blend edit reported no term for source " + std::to_string(src));
+}
+
+}  // namespace
+
+SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, const Keyframe& p2,
+                          const Segment& segment, const Camera& camera,
+                          const RenderSettings& render, const TweenOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const int n = segment.frames;
+    const Camera c1 = p1.camera.value_or(camera), c2 = p2.camera.value_or(camera);
+    SegmentTween out;
+    auto frameAt = [&](int i) {
+        Frame f;
+        f.step = i;
+        f.steps = n;
+        f.alpha = ease(segment.easing, static_cast<double>(i) / n);
+        f.camera = lerp(c1, c2, f.alpha);
+        f.target1 = 1.0 - f.alpha;
+        f.target2 = f.alpha;
+        return f;
+    };
+    auto finish = [&] {
+        out.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return out;
+    };
+
+    if (segment.method == TweenMethod::Linear) {
+        for (int i = 1; i < n; ++i) {
+            Frame f = frameAt(i);
+            f.tf = lerp(p1.tf, p2.tf, f.alpha);
+            f.image = tfs::render(volume, f.tf, f.camera, render);
+            out.inBetweens.push_back(std::move(f));
+        }
+        return finish();
+    }
+
+    std::filesystem::path cacheFile;
+    if (!options.cacheDir.empty()) {
+        out.cacheKey = contentHash(cacheKeyText(p1, p2, segment, camera, render, options));
+        cacheFile = options.cacheDir / ("tween-" + out.cacheKey + ".json");
+        if (std::filesystem::exists(cacheFile)) {
+            try {
+                const json j = json::parse(readFile(cacheFile));
+                out.floor1 = j.at("floor1");
+                out.floor2 = j.at("floor2");
+                int i = 1;
+                for (const json& fj : j.at("frames")) {
+                    Frame f = frameAt(i++);
+                    f.tf = parseTransferFunction(fj.at("tf").dump(), cacheFile.string());
+                    f.target1 = fj.at("target1");
+                    f.target2 = fj.at("target2");
+                    f.note = fj.at("note");
+                    f.image = tfs::render(volume, f.tf, f.camera, render);
+                    out.resolved += f.note == "re-solved";
+                    out.held += f.note == "held";
+                    out.inBetweens.push_back(std::move(f));
+                }
+                if (static_cast<int>(out.inBetweens.size()) == n - 1) {
+                    out.cacheHit = true;
+                    return finish();
+                }
+            } catch (const std::exception&) {
+                // A damaged cache entry is recomputed and overwritten, never trusted.
+            }
+            out = SegmentTween{};
+            out.cacheKey = contentHash(cacheKeyText(p1, p2, segment, camera, render, options));
+        }
+    }
+
+    const auto metric = makeMetric(options.metric);
+    const Image k1 = tfs::render(volume, p1.tf, c1, render);
+    const Image k2 = tfs::render(volume, p2.tf, c2, render);
+    // floor_k: what keyframe k's similarity is already at with the other keyframe alone.
+    out.floor1 = metric->similarity(k1, nullptr, k2);
+    out.floor2 = metric->similarity(k2, nullptr, k1);
+    TransferFunction prevTf = p1.tf;
+    double prevS1 = 1.0, prevS2 = out.floor2;
+    Image prevImage = k1;
+    for (int i = 1; i < n; ++i) {
+        Frame f = frameAt(i);
+        const double a1 = 1.0 - f.alpha, a2 = f.alpha;
+        if (options.mapTargets) {
+            f.target1 = out.floor1 + a1 * (1.0 - out.floor1);
+            f.target2 = out.floor2 + a2 * (1.0 - out.floor2);
+        }
+        EditRequest req;
+        req.camera = f.camera;
+        req.render = render;
+        req.metric = options.metric;
+        req.optimizerSettings = options.optimizer;
+        req.optimizerSettings.seed = options.optimizer.seed + static_cast<std::uint64_t>(i);
+        req.operations.push_back(
+            {EditOp::Blend, {source(p1, a1, f.target1), source(p2, a2, f.target2)}});
+        if (options.warmStart) req.warmStart = {prevTf};
+        if (options.coherenceWeight > 0) {
+            req.coherenceWeight = options.coherenceWeight;
+            req.coherenceTo = prevTf;
+        }
+        auto violates = [&](const EditResult& r) {
+            return termSimilarity(r, 0) > prevS1 + options.monotoneTolerance ||
+                   termSimilarity(r, 1) < prevS2 - options.monotoneTolerance;
+        };
+        EditResult r = runEdit(volume, req);
+        f.note = "solved";
+        if (violates(r)) {
+            req.coherenceWeight = 4.0 * std::max(options.coherenceWeight, 0.25);
+            req.coherenceTo = prevTf;
+            req.warmStart = {prevTf};
+            EditResult again = runEdit(volume, req);
+            if (!violates(again)) {
+                r = std::move(again);
+                f.note = "re-solved";
+                ++out.resolved;
+            } else {
+                f.note = "held";
+                ++out.held;
+            }
+        }
+        if (f.note == "held") {
+            f.tf = prevTf;
+            f.image = prevImage;
+        } else {
+            f.tf = r.tf;
+            // Rendered on the direct path, like keyframes, linear frames and cache hits, so the
+            // same TF always gives the same pixels (the edit's ray cache may drop samples).
+            f.image = tfs::render(volume, f.tf, f.camera, render);
+            prevS1 = termSimilarity(r, 0);
+            prevS2 = termSimilarity(r, 1);
+        }
+        prevTf = f.tf;
+        prevImage = f.image;
+        out.inBetweens.push_back(std::move(f));
+    }
+
+    if (!cacheFile.empty()) {
+        std::filesystem::create_directories(options.cacheDir);
+        json frames = json::array();
+        for (const Frame& f : out.inBetweens)
+            frames.push_back({{"tf", json::parse(serializeTransferFunction(f.tf))},
+                              {"target1", f.target1},
+                              {"target2", f.target2},
+                              {"note", f.note}});
+        writeFileAtomic(
+            cacheFile,
+            json{{"floor1", out.floor1}, {"floor2", out.floor2}, {"frames", frames}}.dump());
+    }
+    return finish();
+}
+
+Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation,
+                        const SequenceOptions& options) {
+    validate(animation, "animation");
+    const RenderSettings render = renderSettings(animation);
+    Sequence seq;
+    auto keyframe = [&](std::size_t k, int segment, int step, int steps) {
+        Frame f;
+        const Keyframe& kf = animation.keyframes[k];
+        f.tf = kf.tf;
+        f.camera = kf.camera.value_or(animation.camera);
+        f.image = tfs::render(volume, f.tf, f.camera, render);
+        f.segment = segment;
+        f.step = step;
+        f.steps = steps;
+        f.keyframe = true;
+        f.alpha = step == 0 ? 0.0 : 1.0;
+        f.target1 = 1.0 - f.alpha;
+        f.target2 = f.alpha;
+        return f;
+    };
+    seq.frames.push_back(keyframe(0, 0, 0, animation.segments.at(0).frames));
+    for (std::size_t s = 0; s < animation.segments.size(); ++s) {
+        Segment seg = animation.segments[s];
+        if (options.method) seg.method = *options.method;
+        SegmentTween t = tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1],
+                                      seg, animation.camera, render, options.tween);
+        for (Frame& f : t.inBetweens) {
+            f.segment = static_cast<int>(s);
+            seq.frames.push_back(f);
+        }
+        t.inBetweens.clear();  // the frames live in seq.frames
+        seq.segments.push_back(std::move(t));
+        seq.frames.push_back(keyframe(s + 1, static_cast<int>(s), seg.frames, seg.frames));
+    }
+    return seq;
+}
+
+}  // namespace tfs::timeline
