@@ -77,7 +77,8 @@ encoding: raw
 data file: ct-head.raw
 NHDR
     ln -sf /usr/share/mricron/templates/ch2.nii.gz "$data/mri-head.nii.gz"
-    log "sample data in $data (ct-head.nhdr, mri-head.nii.gz)"
+    ln -sf /usr/share/mricron/templates/ch2bet.nii.gz "$data/mri-brain.nii.gz"  # skull-stripped
+    log "sample data in $data (ct-head.nhdr, mri-head.nii.gz, mri-brain.nii.gz)"
 }
 
 demo() {
@@ -90,10 +91,10 @@ demo() {
         "$cli" render "$ct" --tf "$tf" --azimuth 180 --elevation 90 --zoom 1.3 --size 512 \
             -o "$out/$(basename "${tf%.json}").png"
     done
-    for tf in "$ROOT"/samples/tf/mri-*.json; do
-        "$cli" render "$mri" --tf "$tf" --azimuth 200 --elevation 80 --size 512 \
-            -o "$out/$(basename "${tf%.json}").png"
-    done
+    "$cli" render "$mri" --tf "$ROOT/samples/tf/mri-skin.json" --azimuth 180 --elevation 90 \
+        --size 512 -o "$out/mri-skin.png"
+    "$cli" render "$ROOT/samples/data/mri-brain.nii.gz" --tf "$ROOT/samples/tf/mri-brain.json" \
+        --azimuth 240 --elevation 60 --size 512 -o "$out/mri-brain.png"
     log "fusing skin and bone by editing images (paper Fig. 1): a genetic search, ~10 s"
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear

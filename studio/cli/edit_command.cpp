@@ -1,4 +1,6 @@
 // `tfstudio-cli edit SPEC.json -o OUTDIR [--seed N] [--size 256] [--compare-linear]`.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -47,13 +49,19 @@ void run(const EditArgs& a) {
     const PreparedVolume volume(loadVolume(spec.volume));
     const std::filesystem::path out = a.outDir;
     prepareOutDir(out);
+    // On a terminal the progress line updates in place; in a log, one line every 10 generations.
+    const bool tty = isatty(fileno(stderr));
     const EditResult r = runEdit(volume, req, [&](const Progress& p) {
-        if (!a.quiet)
+        if (a.quiet) return true;
+        if (tty)
             std::fprintf(stderr, "\rgeneration %3d  best energy %.4f  mean %.4f  evaluations %ld ",
+                         p.generation, p.bestEnergy, p.meanEnergy, p.evaluations);
+        else if (p.generation % 10 == 0)
+            std::fprintf(stderr, "generation %3d  best energy %.4f  mean %.4f  evaluations %ld\n",
                          p.generation, p.bestEnergy, p.meanEnergy, p.evaluations);
         return true;
     });
-    if (!a.quiet) std::fprintf(stderr, "\n");
+    if (!a.quiet && tty) std::fprintf(stderr, "\n");
 
     saveTransferFunction(out / "target.tf.json", r.tf);
     RenderSettings finalSettings = req.render;
