@@ -8,10 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 CLI=${1:-build}/studio/tfstudio-cli
 VIEW=(--azimuth 180 --elevation 90 --zoom 1.3 --size 256)
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
+WORK=out/selection  # the edits' full outputs (report.json etc.) stay here
 IMG=docs/images/selection
-mkdir -p "$IMG" samples/edits/masks
+mkdir -p "$IMG" samples/edits/masks "$WORK"
 
 $CLI render samples/data/ct-head.nhdr --tf samples/edits/ct-skin-over-bone.tf.json "${VIEW[@]}" \
     -o "$IMG/delete-source.png"
@@ -24,12 +23,14 @@ $CLI select lazy "$IMG/delete-source.png" --brush 2 \
     --fg-stroke "85,165;100,180" --fg-stroke "170,165;158,180" \
     --bg-stroke "45,160;48,190" --bg-stroke "210,160;207,190" --bg-stroke "10,235;245,235" \
     --bg-stroke "10,10;70,10" --bg-stroke "30,120;30,200" --bg-stroke "228,120;228,200" \
-    -o samples/edits/masks/ct-skull-lazy.png --overlay "$IMG/delete-lazy-overlay.png" --json
+    -o samples/edits/masks/ct-skull-lazy.png --overlay "$IMG/delete-lazy-overlay.png" --json \
+    > "$WORK/lazy.json"
 
 # Twelve clicks around the skull, a few pixels off its outline.
 $CLI select scissors "$WORK/bone.png" \
     --points "128,60;165,68;186,95;192,135;186,170;175,195;128,197;80,195;70,170;64,135;70,95;92,68" \
-    -o samples/edits/masks/ct-skull-scissors.png --overlay "$IMG/fuse-scissors-overlay.png" --json
+    -o samples/edits/masks/ct-skull-scissors.png --overlay "$IMG/fuse-scissors-overlay.png" --json \
+    > "$WORK/scissors.json"
 $CLI select rect "$WORK/skin.png" --rect 30,50,196,150 -o "$WORK/skin-rect.png" \
     --overlay "$IMG/fuse-skin-rect-overlay.png"
 

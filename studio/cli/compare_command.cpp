@@ -21,8 +21,10 @@ struct CompareArgs {
 void run(const CompareArgs& a) {
     (void)timeline::runOptions(a.choices, {});
     timeline::Animation animation = timeline::loadProject(a.project);
-    const PreparedVolume volume(loadVolume(animation.volume));
-    timeline::SequenceOptions options = timeline::runOptions(a.choices, animation.volume);
+    const Volume loaded = loadVolume(animation.volume);
+    const PreparedVolume volume(loaded);
+    timeline::SequenceOptions options =
+        timeline::runOptions(a.choices, timeline::volumeKey(loaded));
     timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
     const std::filesystem::path out = a.choices.outDir;
     nlohmann::json summary;

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
             (void)app.get_subcommand(argv[1]);
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
-                      << "' (expected info, render, edit, similarity, select or viewpoint; see "
+                      << "' (expected info, render, edit, similarity, select, viewpoint, tween or "
+                         "compare; see "
                          "--help)\n";
             return 2;
         }

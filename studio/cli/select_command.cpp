@@ -189,8 +189,10 @@ void addLazy(CLI::App& parent) {
                     "Foreground strokes: a PNG of the image's size, white = painted");
     sub->add_option("--bg", a->bg, "Background strokes: a PNG of the image's size");
     sub->add_option("--fg-stroke", a->fgStrokes,
-                    "A foreground polyline \"x,y;x,y;...\" (repeatable)");
-    sub->add_option("--bg-stroke", a->bgStrokes, "A background polyline (repeatable)");
+                    "A foreground polyline \"x,y;x,y;...\" (repeatable)")
+        ->allow_extra_args(false);  // one polyline per flag: never swallow the image
+    sub->add_option("--bg-stroke", a->bgStrokes, "A background polyline (repeatable)")
+        ->allow_extra_args(false);
     sub->add_option("--brush", a->brush, "Brush radius in pixels for --fg-stroke/--bg-stroke (3)");
     a->out.add_to(*sub);
     sub->callback([a] {
@@ -275,8 +277,10 @@ void runBench(const BenchArgs& a) {
     const int brush = std::max(1, n / 128);
     Mask fg = strokeMask(n, n, {at(3.0, 0.6 * r), at(0.2, 0.5 * r)}, brush);
     Mask bg = strokeMask(n, n, {{n / 20, n / 20}, {n - n / 20, n / 20}}, brush);
-    LazySnapping lazy(image);
     auto start = Clock::now();
+    LazySnapping lazy(image);
+    const double lazySetup = msSince(start);
+    start = Clock::now();
     lazy.update(fg, bg);
     const double lazyFirst = msSince(start);
     std::vector<double> refine;
@@ -314,7 +318,8 @@ void runBench(const BenchArgs& a) {
     const double scissorsIoU = maskIoU(closed, truth);
     const nlohmann::json j{{"size", n},
                            {"lazy",
-                            {{"first_update_ms", lazyFirst},
+                            {{"setup_ms", lazySetup},
+                             {"first_update_ms", lazyFirst},
                              {"refinement_median_ms", median(refine)},
                              {"refinement_max_ms", *std::max_element(refine.begin(), refine.end())},
                              {"refinements", a.refinements},
@@ -331,9 +336,9 @@ void runBench(const BenchArgs& a) {
         return;
     }
     std::printf(
-        "%dx%d\nlazy snapping: first update %.1f ms, refinement median %.1f ms (max %.1f, "
-        "%d updates), IoU %.3f\n",
-        n, n, lazyFirst, median(refine), j["lazy"]["refinement_max_ms"].get<double>(),
+        "%dx%d\nlazy snapping: set-up %.1f ms, first update %.1f ms, refinement median %.1f ms "
+        "(max %.1f, %d updates), IoU %.3f\n",
+        n, n, lazySetup, lazyFirst, median(refine), j["lazy"]["refinement_max_ms"].get<double>(),
         a.refinements, lazyIoU);
     std::printf(
         "scissors: set-up %.1f ms, click median %.1f ms, move median %.3f ms (max %.3f), "

@@ -20,8 +20,9 @@ void run(const TweenArgs& a) {
     // Flags first: a typo must not cost a volume load.
     (void)timeline::runOptions(a.choices, {});
     timeline::Animation animation = timeline::loadProject(a.project);
-    const PreparedVolume volume(loadVolume(animation.volume));
-    const auto options = timeline::runOptions(a.choices, animation.volume);
+    const Volume loaded = loadVolume(animation.volume);
+    const PreparedVolume volume(loaded);
+    const auto options = timeline::runOptions(a.choices, timeline::volumeKey(loaded));
     timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
     const auto s = timeline::exportAnimation(volume, animation, options, a.choices.outDir);
     std::printf("%zu frames, non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n",

@@ -114,7 +114,8 @@ void addViewpointCommand(CLI::App& app) {
     sub->add_option("--candidates", a->candidates, "Views on the sphere (default 64)");
     sub->add_option("--grid", a->grid, "Coarse grid voxels along the longest axis (default 48)");
     sub->add_option("--feature", a->features,
-                    "Only rank for a feature: MASK.png@azimuth,elevation (repeatable)");
+                    "Only rank for a feature: MASK.png@azimuth,elevation (repeatable)")
+        ->allow_extra_args(false);
     sub->add_option("--zoom", a->zoom, "Zoom of the cameras returned and rendered (default 1)");
     sub->add_option("--sheet", a->sheet, "Write a contact sheet PNG of the ranked candidates");
     sub->add_option("--sheet-count", a->sheetCount, "Candidates on the sheet (default all)");

@@ -182,6 +182,29 @@ TEST_F(EditTest, FeatureSelectedInAnotherViewIsReRenderedFromTheCommonCamera) {
     EXPECT_LT(compareImages(res.sourceImages[0], expected).meanAbs, 2.0);
 }
 
+TEST_F(EditTest, FusingFeaturesSelectedInTwoViewsShowsBothFromTheCommonView) {
+    // Issue 4, end to end: material A picked on a view from behind, material B on a view from
+    // the side, fused from the common front camera: the result shows both.
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 15;
+    EditSource a = source("A from behind", both(), 1.0), b = source("B from the side", both(), 1.0);
+    Camera behind, side;
+    behind.azimuth = 180;
+    side.azimuth = 90;
+    a.camera = behind;
+    a.mask = rectangleMask(128, 128, {0, 0, 128, 60});  // the upper row: A
+    b.camera = side;
+    b.mask = rectangleMask(128, 128, {0, 68, 128, 60});  // the lower row: B
+    r.operations.push_back({EditOp::Fuse, {a, b}});
+    const EditResult res = runEdit(volume, r);
+    keepImages(res);
+    EXPECT_GE(res.terms[0].similarity, 0.9);
+    EXPECT_GE(res.terms[1].similarity, 0.9);
+    // The two source images really hold different features: each matches the other poorly.
+    EXPECT_LT(res.terms[0].cross[1], 0.5);
+    EXPECT_LT(res.terms[1].cross[0], 0.5);
+}
+
 TEST_F(EditTest, BadVotesAndMasksAreRejected) {
     EditRequest r = request();
     r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.5)}});

@@ -90,7 +90,7 @@ ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& ani
     return s;
 }
 
-SequenceOptions runOptions(const RunChoices& c, const std::filesystem::path& volume) {
+SequenceOptions runOptions(const RunChoices& c, const std::string& volumeKey) {
     SequenceOptions o;
     if (!c.method.empty()) o.method = parseMethod(c.method, "--method");
     if (c.pace == "even") throw InputError("--pace", "even pacing is not implemented yet");
@@ -104,18 +104,20 @@ SequenceOptions runOptions(const RunChoices& c, const std::filesystem::path& vol
     o.tween.warmStart = !c.noWarmStart;
     o.tween.mapTargets = !c.literalTargets;
     if (!c.noCache) o.tween.cacheDir = std::filesystem::path(c.outDir) / ".cache";
-    o.tween.volumeKey = volumeKey(volume);
+    o.tween.volumeKey = volumeKey;
     return o;
 }
 
-std::string volumeKey(const std::filesystem::path& volume) {
-    if (volume.empty()) return {};
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(volume, ec);
-    const auto time = std::filesystem::last_write_time(volume, ec);
-    return std::filesystem::absolute(volume).lexically_normal().string() + "|" +
-           std::to_string(ec ? 0 : size) + "|" +
-           std::to_string(ec ? 0 : time.time_since_epoch().count());
+std::string volumeKey(const Volume& volume) {
+    std::string text;
+    auto append = [&text](const void* data, std::size_t bytes) {
+        text.append(static_cast<const char*>(data), bytes);
+    };
+    append(volume.dims.data(), sizeof volume.dims);
+    append(volume.spacing.data(), sizeof volume.spacing);
+    append(volume.origin.data(), sizeof volume.origin);
+    append(volume.data.data(), volume.data.size() * sizeof(float));
+    return "volume-" + contentHash(text);
 }
 
 Image changePlot(const std::vector<const SequenceMetrics*>& runs) {

@@ -257,6 +257,10 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
         if (options.method) seg.method = *options.method;
         SegmentTween t = tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1],
                                       seg, animation.camera, render, options.tween);
+        // Keyframes aim at the other keyframe's floor (a later keyframe belongs to the segment
+        // before it, so only the very first opening keyframe takes this segment's floor).
+        if (s == 0 && seg.method == TweenMethod::Similarity && options.tween.mapTargets)
+            seq.frames.back().target2 = t.floor2;
         for (Frame& f : t.inBetweens) {
             f.segment = static_cast<int>(s);
             seq.frames.push_back(f);
@@ -264,6 +268,8 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
         t.inBetweens.clear();  // the frames live in seq.frames
         seq.segments.push_back(std::move(t));
         seq.frames.push_back(keyframe(s + 1, static_cast<int>(s), seg.frames, seg.frames));
+        if (seg.method == TweenMethod::Similarity && options.tween.mapTargets)
+            seq.frames.back().target1 = seq.segments.back().floor1;
     }
     return seq;
 }

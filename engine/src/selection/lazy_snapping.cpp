@@ -1,10 +1,13 @@
 #include "tfs/selection/lazy_snapping.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 
 #include "cv_bridge.h"
+#include "max_flow.h"
+#include "superpixels.h"
 #include "tfs/core/error.h"
 
 namespace tfs {
@@ -13,95 +16,59 @@ using namespace selection_detail;
 
 namespace {
 
-constexpr int kGmmComponents = 5;  // GrabCut's, fixed in OpenCV
-constexpr int kMaxClusterSamples = 4000;
-constexpr int kModelSide = 128;
+constexpr std::uint8_t kNone = 0, kForeground = 1, kBackground = 2;
+constexpr double kHard = 1e12;  // a terminal link no cut can afford
 
-/// k-means centres (BGR, float) of the image's colours under the label `which`.
-cv::Mat strokeColours(const cv::Mat& bgr, const cv::Mat& labels, int which, int clusters) {
+/// k-means centres of the mean colours of the regions fixed to one side. Region means, not
+/// pixels: the cut compares region means, and noise that averages out in a region would
+/// otherwise spread the clusters over both sides' colours.
+cv::Mat sideColours(const Superpixels& r, const std::vector<int>& fixed, int side, int clusters) {
     std::vector<cv::Vec3f> samples;
-    for (int y = 0; y < bgr.rows; ++y)
-        for (int x = 0; x < bgr.cols; ++x)
-            if (labels.at<std::uint8_t>(y, x) == which)
-                samples.emplace_back(bgr.at<cv::Vec3b>(y, x));
-    // A regular subsample keeps k-means cheap on long strokes.
-    if (samples.size() > kMaxClusterSamples) {
-        const std::size_t stride = samples.size() / kMaxClusterSamples + 1;
-        std::vector<cv::Vec3f> kept;
-        for (std::size_t i = 0; i < samples.size(); i += stride) kept.push_back(samples[i]);
-        samples.swap(kept);
-    }
+    for (int i = 0; i < r.count(); ++i)
+        if (fixed[i] == side) samples.emplace_back(r.mean[i][0], r.mean[i][1], r.mean[i][2]);
     const int k = std::min<int>(clusters, static_cast<int>(samples.size()));
     cv::Mat data(static_cast<int>(samples.size()), 3, CV_32F, samples.data());
     cv::Mat assignment, centres;
+    // k-means++ draws from OpenCV's per-thread RNG: seed it so that results repeat.
+    cv::theRNG().state = 0x5eed;
     cv::kmeans(data, k, assignment,
-               cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 10, 1.0), 1,
+               cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 10, 0.5), 1,
                cv::KMEANS_PP_CENTERS, centres);
     return centres;
 }
 
-float nearest(const cv::Mat& centres, const cv::Vec3b& c) {
-    float best = std::numeric_limits<float>::max();
+double nearest(const cv::Mat& centres, const std::array<float, 3>& c) {
+    double best = std::numeric_limits<double>::max();
     for (int i = 0; i < centres.rows; ++i) {
         const float* m = centres.ptr<float>(i);
-        const float d0 = c[0] - m[0], d1 = c[1] - m[1], d2 = c[2] - m[2];
+        const double d0 = c[0] - m[0], d1 = c[1] - m[1], d2 = c[2] - m[2];
         best = std::min(best, d0 * d0 + d1 * d1 + d2 * d2);
     }
-    return best;
-}
-
-/// Unpainted pixels start as probable foreground where their colour is nearer the foreground
-/// strokes' colours (Li et al.'s likelihood energy E1), else probable background.
-void initialLabels(const cv::Mat& bgr, cv::Mat& labels, int clusters) {
-    const cv::Mat fg = strokeColours(bgr, labels, cv::GC_FGD, clusters);
-    const cv::Mat bg = strokeColours(bgr, labels, cv::GC_BGD, clusters);
-    for (int y = 0; y < bgr.rows; ++y)
-        for (int x = 0; x < bgr.cols; ++x) {
-            auto& l = labels.at<std::uint8_t>(y, x);
-            if (l == cv::GC_FGD || l == cv::GC_BGD) continue;
-            const cv::Vec3b c = bgr.at<cv::Vec3b>(y, x);
-            l = nearest(fg, c) < nearest(bg, c) ? cv::GC_PR_FGD : cv::GC_PR_BGD;
-        }
-}
-
-/// GrabCut's GMMs, first fitted by k-means over every pixel of each side: on a copy at most
-/// kModelSide px across, because that k-means is most of a first update's cost (about 300 ms at
-/// 512 px) and colour models do not depend on resolution.
-void initialModels(const cv::Mat& bgr, const cv::Mat& labels, cv::Mat& bgdModel,
-                   cv::Mat& fgdModel) {
-    const double scale = std::min(1.0, double(kModelSide) / std::max(bgr.cols, bgr.rows));
-    cv::Mat small = bgr, smallLabels = labels.clone();
-    if (scale < 1.0) {
-        cv::resize(bgr, small, cv::Size(), scale, scale, cv::INTER_AREA);
-        cv::resize(labels, smallLabels, small.size(), 0, 0, cv::INTER_NEAREST);
-    }
-    const int fgSide = cv::countNonZero(smallLabels == cv::GC_FGD) +
-                       cv::countNonZero(smallLabels == cv::GC_PR_FGD);
-    if (fgSide < kGmmComponents || int(smallLabels.total()) - fgSide < kGmmComponents) {
-        small = bgr;  // thin strokes vanished in the copy
-        smallLabels = labels.clone();
-    }
-    cv::grabCut(small, smallLabels, cv::Rect(), bgdModel, fgdModel, 1, cv::GC_INIT_WITH_MASK);
+    return std::sqrt(best);
 }
 
 }  // namespace
 
 struct LazySnapping::Impl {
     LazySnappingOptions options;
-    cv::Mat bgr;
-    cv::Mat labels;  // GC_BGD, GC_FGD (strokes), GC_PR_BGD, GC_PR_FGD (the cut)
-    cv::Mat bgdModel, fgdModel;
-    bool started = false;
+    Superpixels regions;                // all the image the cuts need
+    double beta = 0.0;                  // contrast scale: 1 / (2 <|C_a - C_b|^2>) over borders
+    std::vector<std::uint8_t> strokes;  // per pixel: kNone, kForeground, kBackground
     Mask result;
 };
 
 LazySnapping::LazySnapping(const Image& image, const LazySnappingOptions& options)
     : impl_(std::make_unique<Impl>()) {
     if (image.empty()) throw InputError("lazy snapping needs a non-empty image");
-    if (options.initialIterations < 1 || options.updateIterations < 1 || options.colourClusters < 1)
-        throw InputError("lazy snapping: iterations and colour clusters must be at least 1");
-    impl_->options = options;
-    impl_->bgr = toBgr(image);
+    if (options.regionSize < 1 || options.colourClusters < 1 || !(options.smoothness >= 0.0))
+        throw InputError(
+            "lazy snapping: region size and colour clusters must be at least 1, smoothness >= 0");
+    Impl& s = *impl_;
+    s.options = options;
+    s.regions = makeSuperpixels(toBgr(image), options.regionSize);
+    double total = 0.0, length = 0.0;
+    for (const auto& b : s.regions.borders) total += b.colour2 * b.length, length += b.length;
+    s.beta = total > 0.0 ? length / (2.0 * total) : 0.0;
     reset();
 }
 
@@ -110,10 +77,7 @@ LazySnapping::LazySnapping(LazySnapping&&) noexcept = default;
 LazySnapping& LazySnapping::operator=(LazySnapping&&) noexcept = default;
 
 void LazySnapping::reset() {
-    impl_->labels = cv::Mat(impl_->bgr.size(), CV_8UC1, cv::Scalar(cv::GC_PR_BGD));
-    impl_->bgdModel.release();
-    impl_->fgdModel.release();
-    impl_->started = false;
+    impl_->strokes.assign(impl_->regions.label.size(), kNone);
     impl_->result = Mask();
 }
 
@@ -121,45 +85,63 @@ const Mask& LazySnapping::mask() const { return impl_->result; }
 
 const Mask& LazySnapping::update(const Mask& foreground, const Mask& background) {
     Impl& s = *impl_;
-    const int w = s.bgr.cols, h = s.bgr.rows;
+    const int w = s.regions.width, h = s.regions.height;
     if (!foreground.empty()) requireSize(foreground, w, h, "foreground stroke mask");
     if (!background.empty()) requireSize(background, w, h, "background stroke mask");
-    cv::Mat labels = s.labels.clone();
-    if (!background.empty()) labels.setTo(cv::GC_BGD, view(background));
-    if (!foreground.empty()) labels.setTo(cv::GC_FGD, view(foreground));
-    const int fgPainted = cv::countNonZero(labels == cv::GC_FGD);
-    const int bgPainted = cv::countNonZero(labels == cv::GC_BGD);
-    if (fgPainted == 0) throw InputError("no foreground strokes: paint inside the feature");
-    if (bgPainted == 0) throw InputError("no background strokes: paint outside the feature");
-
-    // GrabCut's deterministic only with its k-means seeded; theRNG() is per thread.
-    cv::theRNG().state = 0x5eed;
-    try {
-        // Unpainted pixels are relabelled from the strokes' colours on every update, so the cut
-        // answers the strokes (as in Li et al.) instead of reinforcing its previous guess.
-        initialLabels(s.bgr, labels, s.options.colourClusters);
-        if (!s.started) {
-            // GrabCut fits 5-component GMMs to each side: each needs that many pixels.
-            const int fgSide =
-                cv::countNonZero(labels == cv::GC_FGD) + cv::countNonZero(labels == cv::GC_PR_FGD);
-            if (fgSide < kGmmComponents || w * h - fgSide < kGmmComponents)
-                throw InputError("strokes cover too few pixels (each side needs " +
-                                 std::to_string(kGmmComponents) + ")");
-            initialModels(s.bgr, labels, s.bgdModel, s.fgdModel);
-            cv::grabCut(s.bgr, labels, cv::Rect(), s.bgdModel, s.fgdModel,
-                        s.options.initialIterations, cv::GC_EVAL);
-        } else {
-            // The kept GMMs seed the component assignment; one iteration re-learns them.
-            cv::grabCut(s.bgr, labels, cv::Rect(), s.bgdModel, s.fgdModel,
-                        s.options.updateIterations, cv::GC_EVAL);
-        }
-    } catch (const cv::Exception& e) {
-        throw Error(std::string("lazy snapping: ") + e.what());
+    std::vector<std::uint8_t> strokes = s.strokes;
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+        if (!background.empty() && background.values[i]) strokes[i] = kBackground;
+        if (!foreground.empty() && foreground.values[i]) strokes[i] = kForeground;
     }
-    s.labels = labels;
-    s.started = true;
-    cv::Mat selected = (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
-    s.result = toMask(selected);
+    const auto painted = [&](std::uint8_t which) {
+        return std::count(strokes.begin(), strokes.end(), which);
+    };
+    if (painted(kForeground) == 0)
+        throw InputError("no foreground strokes: paint inside the feature");
+    if (painted(kBackground) == 0)
+        throw InputError("no background strokes: paint outside the feature");
+
+    // Li et al.'s energy on the regions: E1 = the distance of a region's mean colour to the
+    // nearest foreground stroke colour, against the nearest background one; painted regions are
+    // fixed; E2 = the border length times exp(-beta |C_a - C_b|^2), so cuts follow contrast.
+    const Superpixels& r = s.regions;
+    std::vector<int> fgPixels(r.count(), 0), bgPixels(r.count(), 0);
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+        if (strokes[i] == kForeground) ++fgPixels[r.label[i]];
+        if (strokes[i] == kBackground) ++bgPixels[r.label[i]];
+    }
+    std::vector<int> fixed(r.count(), kNone);  // a region painted both ways goes with the majority
+    for (int i = 0; i < r.count(); ++i)
+        if (fgPixels[i] || bgPixels[i])
+            fixed[i] = fgPixels[i] >= bgPixels[i] ? kForeground : kBackground;
+    for (const int side : {kForeground, kBackground})
+        if (std::find(fixed.begin(), fixed.end(), side) == fixed.end())
+            throw InputError(std::string("the ") +
+                             (side == kForeground ? "foreground" : "background") +
+                             " strokes only touch regions painted more the other way");
+    const cv::Mat fgColours = sideColours(r, fixed, kForeground, s.options.colourClusters);
+    const cv::Mat bgColours = sideColours(r, fixed, kBackground, s.options.colourClusters);
+    MaxFlow graph(r.count());
+    for (int i = 0; i < r.count(); ++i) {
+        if (fixed[i] != kNone) {
+            const bool fg = fixed[i] == kForeground;
+            graph.addTerminals(i, fg ? kHard : 0.0, fg ? 0.0 : kHard);
+            continue;
+        }
+        const double dF = nearest(fgColours, r.mean[i]), dB = nearest(bgColours, r.mean[i]);
+        const double sum = dF + dB;
+        const double costFg = sum > 0 ? dF / sum : 0.5;  // of calling the region foreground
+        graph.addTerminals(i, (1.0 - costFg) * r.size[i], costFg * r.size[i]);
+    }
+    for (const auto& b : r.borders)
+        graph.addEdge(b.a, b.b, s.options.smoothness * b.length * std::exp(-s.beta * b.colour2));
+    graph.solve();
+
+    Mask result(w, h);
+    for (std::size_t i = 0; i < result.values.size(); ++i)
+        result.values[i] = graph.sourceSide(r.label[i]) ? 255 : 0;
+    s.strokes.swap(strokes);
+    s.result = std::move(result);
     return s.result;
 }
 

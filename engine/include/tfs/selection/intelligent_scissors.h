@@ -2,8 +2,8 @@
 // Intelligent scissors (Mortensen & Barrett 1995, paper 4.1) through OpenCV's
 // IntelligentScissorsMB: the user clicks points along a feature's outline, the path between
 // consecutive points follows the cheapest route along edges, and the closed contour becomes a
-// filled mask. A click costs one shortest-path map from the new point (tens of ms at 512 px);
-// the preview while the mouse moves is a walk back along that map (well under a millisecond).
+// filled mask. A click costs one shortest-path map from the new point (about 0.1 s at 512 px);
+// the preview while the mouse moves is a walk back along that map (microseconds).
 #include <memory>
 #include <vector>
 

@@ -1,11 +1,13 @@
 #pragma once
 // Lazy snapping (Li et al. 2004, paper 4.1): the user paints strokes inside (foreground) and
-// outside (background) a feature; a graph cut snaps the mask to the feature's boundary. Here the
-// cut is OpenCV's GrabCut (colour GMMs + min-cut), initialised from the strokes: painted pixels
-// are hard constraints, the rest starts as "probably foreground" where its colour lies nearer a
-// foreground stroke colour than any background one (Li et al.'s likelihood energy), else
-// "probably background". The object keeps the GMMs and the label map between updates, so more
-// strokes refine the previous result with one GrabCut iteration instead of starting over.
+// outside (background) a feature; a graph cut snaps the mask to the feature's boundary. As in Li
+// et al., the image is first over-segmented into small watershed regions whose borders follow
+// its edges (once per image); each update then cuts the region graph: a region costs the
+// distance of its mean colour to the nearest foreground stroke colour relative to the nearest
+// background one (k-means clusters of the painted regions' colours), painted regions are fixed, and
+// neighbouring regions of similar colour prefer the same label. The graph has a few thousand
+// nodes instead of a node per pixel, so an update costs milliseconds; the mask's edges are the
+// regions' borders.
 #include <memory>
 
 #include "tfs/core/image.h"
@@ -13,14 +15,15 @@
 namespace tfs {
 
 struct LazySnappingOptions {
-    int initialIterations = 2;  ///< GrabCut iterations on the first update
-    int updateIterations = 1;   ///< on every later update
-    int colourClusters = 8;     ///< k-means clusters per stroke set for the initial labels
+    int regionSize = 6;       ///< watershed seeds one per regionSize x regionSize pixels
+    int colourClusters = 8;   ///< k-means clusters of each side's stroke colours
+    double smoothness = 2.0;  ///< weight of a border pixel against a region pixel's colour cost
 };
 
 class LazySnapping {
   public:
-    /// Throws InputError when the image is empty.
+    /// Over-segments the image (about 0.1 s at 512 px). Throws InputError when the image is empty
+    /// or an option is out of range (regionSize, colourClusters < 1, smoothness < 0).
     explicit LazySnapping(const Image& image, const LazySnappingOptions& options = {});
     ~LazySnapping();
     LazySnapping(LazySnapping&&) noexcept;
@@ -35,7 +38,7 @@ class LazySnapping {
 
     /// The current selection (empty before the first successful update).
     [[nodiscard]] const Mask& mask() const;
-    /// Forgets all strokes and the colour models.
+    /// Forgets all strokes (the regions stay).
     void reset();
 
   private:

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tfs/core/volume.h"
 #include "tfs/timeline/sequence_metrics.h"
 #include "tfs/timeline/tween.h"
 
@@ -41,10 +42,11 @@ struct RunChoices {
 /// Options for a run: the cache in OUTDIR/.cache unless noCache. Throws InputError naming the
 /// flag for an unknown method, a pace other than alpha (even pacing is not implemented) or a
 /// negative coherence.
-SequenceOptions runOptions(const RunChoices& choices, const std::filesystem::path& volume);
+SequenceOptions runOptions(const RunChoices& choices, const std::string& volumeKey);
 
-/// The volume's identity for the tween cache: its path, byte size and modification time.
-std::string volumeKey(const std::filesystem::path& volume);
+/// The volume's identity for the tween cache: a hash of its dims, spacing, origin and voxels
+/// (so a changed data file behind an unchanged header is noticed).
+std::string volumeKey(const Volume& volume);
 
 /// Plot of the consecutive-frame change (mean delta E) of several runs, one colour each.
 Image changePlot(const std::vector<const SequenceMetrics*>& runs);
