@@ -19,13 +19,10 @@ struct CompareArgs {
 };
 
 void run(const CompareArgs& a) {
-    (void)timeline::runOptions(a.choices, {});
-    timeline::Animation animation = timeline::loadProject(a.project);
-    const Volume loaded = loadVolume(animation.volume);
-    const PreparedVolume volume(loaded);
-    timeline::SequenceOptions options =
-        timeline::runOptions(a.choices, timeline::volumeKey(loaded));
-    timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
+    timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    const timeline::Animation& animation = run.animation;
+    const PreparedVolume& volume = run.volume;
+    timeline::SequenceOptions& options = run.options;
     const std::filesystem::path out = a.choices.outDir;
     nlohmann::json summary;
     std::vector<timeline::ExportSummary> runs;

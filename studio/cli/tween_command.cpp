@@ -17,13 +17,10 @@ struct TweenArgs {
 };
 
 void run(const TweenArgs& a) {
-    // Flags first: a typo must not cost a volume load.
-    (void)timeline::runOptions(a.choices, {});
-    timeline::Animation animation = timeline::loadProject(a.project);
-    const Volume loaded = loadVolume(animation.volume);
-    const PreparedVolume volume(loaded);
-    const auto options = timeline::runOptions(a.choices, timeline::volumeKey(loaded));
-    timeline::applyLod(animation, volume, options.tween.optimizer, options.tween.metric);
+    timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    const timeline::Animation& animation = run.animation;
+    const PreparedVolume& volume = run.volume;
+    const timeline::SequenceOptions& options = run.options;
     const auto s = timeline::exportAnimation(volume, animation, options, a.choices.outDir);
     std::printf("%zu frames, non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n",
                 s.sequence.frames.size(), s.metrics.nonUniformity, s.metrics.meanTargetError,

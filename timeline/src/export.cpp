@@ -8,8 +8,11 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/io/volume_io.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/fisheye.h"
+#include "tfs/timeline/lod.h"
+#include "tfs/timeline/project.h"
 
 namespace tfs::timeline {
 
@@ -135,6 +138,16 @@ Image changePlot(const std::vector<const SequenceMetrics*>& runs) {
         series.push_back(p);
     }
     return plot(series, 0.0, top > 0 ? top * 1.05 : 1.0);
+}
+
+LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices) {
+    (void)runOptions(choices, {});  // flags first: a typo must not cost a volume load
+    Animation animation = loadProject(project);
+    const Volume loaded = loadVolume(animation.volume);
+    LoadedRun run{std::move(animation), PreparedVolume(loaded),
+                  runOptions(choices, volumeKey(loaded))};
+    applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
+    return run;
 }
 
 }  // namespace tfs::timeline

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tfs/core/volume.h"
+#include "tfs/render/renderer.h"
 #include "tfs/timeline/sequence_metrics.h"
 #include "tfs/timeline/tween.h"
 
@@ -47,6 +48,16 @@ SequenceOptions runOptions(const RunChoices& choices, const std::string& volumeK
 /// The volume's identity for the tween cache: a hash of its dims, spacing, origin and voxels
 /// (so a changed data file behind an unchanged header is noticed).
 std::string volumeKey(const Volume& volume);
+
+/// What `tween` and `compare` start from: the project with its LOD merges applied, its volume
+/// made ready for rendering, and the run's options. The flags are checked before the volume is
+/// read. Throws InputError (bad flags, project, volume or TF files).
+struct LoadedRun {
+    Animation animation;
+    PreparedVolume volume;
+    SequenceOptions options;
+};
+LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices);
 
 /// Plot of the consecutive-frame change (mean delta E) of several runs, one colour each.
 Image changePlot(const std::vector<const SequenceMetrics*>& runs);
