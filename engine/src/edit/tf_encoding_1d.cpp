@@ -124,21 +124,25 @@ void Encoding1D::rebuildGenes() {
         bounds_.upper.push_back(std::min(1.0, maxOpacity_[i]));
     }
     if (bounds_.upper.empty()) throw InputError("the source TFs are fully transparent");
+    mixedColour_ = mixColours(colourWeights_);
+}
+
+std::vector<Rgb> Encoding1D::mixColours(std::span<const double> weights) const {
     // Colour where the sources are opaque: their colours weighted by u_k * opacity_k. Where all
     // are transparent the colour is invisible at that point but still shades the interpolation
     // towards its neighbours, so it copies the nearest weighted position's colour.
     const std::size_t n = positions_.size();
-    mixedColour_.assign(n, Rgb{0, 0, 0});
+    std::vector<Rgb> mixed(n, Rgb{0, 0, 0});
     std::vector<bool> weighted(n, false);
     for (std::size_t i = 0; i < n; ++i) {
         double w = 0, r = 0, g = 0, b = 0;
         for (std::size_t k = 0; k < sources_.size(); ++k) {
-            const double a = colourWeights_[k] * opacity_[k][i];
+            const double a = weights[k] * opacity_[k][i];
             const Rgb& c = color_[k][i];
             w += a, r += a * c[0], g += a * c[1], b += a * c[2];
         }
         if (w > 1e-9) {
-            mixedColour_[i] = {float(r / w), float(g / w), float(b / w)};
+            mixed[i] = {float(r / w), float(g / w), float(b / w)};
             weighted[i] = true;
         }
     }
@@ -151,8 +155,9 @@ void Encoding1D::rebuildGenes() {
             else if (i + d < n && weighted[i + d])
                 best = i + d;
         }
-        mixedColour_[i] = best < n ? mixedColour_[best] : color_[0][i];
+        mixed[i] = best < n ? mixed[best] : color_[0][i];
     }
+    return mixed;
 }
 
 TransferFunction1D Encoding1D::assemble(const std::vector<double>& opacity,
@@ -188,10 +193,8 @@ std::vector<double> Encoding1D::linearOpacity(std::span<const double> weights) c
 }
 
 TransferFunction Encoding1D::linearTf(std::span<const double> weights) const {
-    Encoding1D copy = *this;
-    copy.colourWeights_.assign(weights.begin(), weights.end());
-    copy.rebuildGenes();
-    return assemble(linearOpacity(weights), copy.mixedColour_);
+    if (weights.size() != sources_.size()) throw Error("linear: one weight per source needed");
+    return assemble(linearOpacity(weights), mixColours(weights));
 }
 
 std::vector<double> Encoding1D::linearGenome(std::span<const double> weights) const {

@@ -17,6 +17,8 @@ class Encoding1D final : public TfEncoding {
 
   private:
     void rebuildGenes();
+    /// Per position: the sources' colours weighted by weights[k] * opacity_k.
+    [[nodiscard]] std::vector<Rgb> mixColours(std::span<const double> weights) const;
     [[nodiscard]] std::vector<double> linearOpacity(std::span<const double> weights) const;
     [[nodiscard]] TransferFunction1D assemble(const std::vector<double>& opacity,
                                               const std::vector<Rgb>& colour) const;
