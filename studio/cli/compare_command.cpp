@@ -9,6 +9,7 @@
 #include "tfs/core/error.h"
 #include "tfs/timeline/export.h"
 #include "tfs/timeline/lod.h"
+#include "tween_flags.h"
 
 namespace tfs::cli {
 namespace {
@@ -54,14 +55,7 @@ void addCompareCommand(CLI::App& app) {
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", c.outDir, "Output folder (linear/, similarity/, compare.json)")
         ->required();
-    sub->add_option("--seed", c.seed, "GA seed (default 1)");
-    sub->add_option("--generations", c.generations, "GA generations per frame (default 100)");
-    sub->add_option("--population", c.population, "GA population (default 50)");
-    sub->add_option("--coherence", c.coherence, "Pull towards the previous frame's TF (0.5)");
-    sub->add_flag("--no-warm-start", c.noWarmStart, "Do not seed a frame with the previous TF");
-    sub->add_flag("--literal-targets", c.literalTargets,
-                  "Aim at S = alpha (the paper) instead of the reachable range");
-    sub->add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
+    addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });
 }
 

@@ -1,0 +1,13 @@
+#pragma once
+// The search and tween flags `tween` and `compare` share.
+#include <CLI/CLI.hpp>
+
+#include "tfs/timeline/export.h"
+
+namespace tfs::cli {
+
+/// Registers --seed, --generations, --population, --coherence, --no-warm-start,
+/// --literal-targets and --no-cache on `sub`, filling `choices`.
+void addTweenFlags(CLI::App& sub, timeline::RunChoices& choices);
+
+}  // namespace tfs::cli
