@@ -4,6 +4,7 @@ project(tfstudio VERSION 0.1.0 LANGUAGES C CXX)
 
 option(TFS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TFS_BUILD_BENCH "Build the benchmarks (needs VTK rendering for the reference mapper)" ON)
+option(TFS_BUILD_GUI "Build the Qt6 studio (studio/gui)" ON)
 option(TFS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -26,6 +27,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Freetype REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 # core/imgproc/imgcodecs only: highgui would pull Qt5 in beside our Qt6.
 find_package(TfsOpenCV REQUIRED)
@@ -38,6 +40,7 @@ include(cmake/TfsModule.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(timeline)
+add_subdirectory(export)
 add_subdirectory(studio)
 
 if(TFS_BUILD_BENCH)

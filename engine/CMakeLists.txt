@@ -1,5 +1,6 @@
 # Engine modules, in dependency order. No Qt anywhere here; VTK stays private to io.
 tfs_add_module(core PUBLIC_DEPS Threads::Threads PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs)
+tfs_add_module(text PUBLIC_DEPS tfs_core PRIVATE_DEPS Freetype::Freetype)
 tfs_add_module(tf PUBLIC_DEPS tfs_core PRIVATE_DEPS nlohmann_json::nlohmann_json)
 tfs_add_module(io PUBLIC_DEPS tfs_core PRIVATE_DEPS ${VTK_LIBRARIES} ZLIB::ZLIB)
 tfs_add_module(render PUBLIC_DEPS tfs_core tfs_tf)
@@ -17,5 +18,5 @@ endforeach()
 
 add_library(tfs_engine INTERFACE)
 add_library(tfs::engine ALIAS tfs_engine)
-target_link_libraries(tfs_engine INTERFACE tfs_core tfs_tf tfs_io tfs_render tfs_similarity
+target_link_libraries(tfs_engine INTERFACE tfs_core tfs_text tfs_tf tfs_io tfs_render tfs_similarity
     tfs_optimize tfs_selection tfs_edit)

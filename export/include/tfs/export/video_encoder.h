@@ -1,0 +1,69 @@
+#pragma once
+// Encoding RGB frames into a video file (or a PNG sequence) with FFmpeg's libraries. The header
+// exposes no libav type; the wrappers live in export/src.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tfs/core/image.h"
+
+namespace tfs::video {
+
+enum class Codec { H264, H265, VP9, ProRes, Gif, PngSequence };
+
+/// "h264", "h265", "vp9", "prores", "gif", "png". Throws InputError naming `what` otherwise.
+Codec parseCodec(const std::string& name, const std::string& what);
+const char* toString(Codec codec);
+/// ".mp4", ".mp4", ".webm", ".mov", ".gif", "" (a PNG sequence is a folder).
+const char* defaultExtension(Codec codec);
+
+struct EncoderSettings {
+    Codec codec = Codec::H264;
+    int width = 0, height = 0;      ///< of the frames given to add()
+    double fps = 30.0;              ///< constant frame rate, or the time base's rate with vfr
+    int crf = 18;                   ///< quality for h264, h265 and vp9 (lower = better)
+    std::string preset = "medium";  ///< x264/x265 speed preset
+    /// Variable frame rate: one encoded frame per add() with its own duration (mp4, mov, webm);
+    /// false = constant frame rate with frames repeated to match the durations.
+    bool vfr = false;
+    int threads = 0;  ///< encoder threads; 0 = libav's choice
+};
+
+/// CFR repeat counts for frames shown for `seconds` each at `fps`: rounding with the error carried
+/// forward, so the counts sum to round(total * fps) and every prefix is within half a frame of its
+/// exact time. A frame much shorter than a period may get 0 (it is skipped).
+std::vector<int> frameRepeats(const std::vector<double>& seconds, double fps);
+
+/// Writes one video. The output goes to a temporary file beside `path`, renamed onto `path` by
+/// finish(); an encoder destroyed before finish() (an error, a cancel) removes its temporary
+/// file, so no broken file ever appears under the final name.
+class VideoEncoder {
+  public:
+    /// Throws InputError naming the path: folder missing or unwritable, odd size for a yuv420
+    /// codec when padding is impossible, fps <= 0; Error with av_strerror's text when libav
+    /// refuses (e.g. the codec is not in this FFmpeg build).
+    VideoEncoder(const std::filesystem::path& path, const EncoderSettings& settings);
+    ~VideoEncoder();
+    VideoEncoder(const VideoEncoder&) = delete;
+    VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+    /// Adds a frame shown for `seconds`. Throws InputError when the frame's size differs from
+    /// the settings; Error from libav (e.g. the disk is full).
+    void add(const Image& frame, double seconds);
+    /// Flushes the encoder, writes the trailer and renames into place. Throws InputError for zero
+    /// frames ("no frames to encode"), Error from libav.
+    void finish();
+    /// Encoded frames so far (after repetition).
+    [[nodiscard]] int framesWritten() const;
+
+  private:
+    friend struct EncoderTesting;  // export/src/encoder_testing.h: a writer that fails (disk full)
+    VideoEncoder(const std::filesystem::path& path, const EncoderSettings& settings,
+                 std::int64_t failWritesAfterBytes);
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tfs::video
