@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tfstudio set-up: installs the Debian packages it needs (only those missing), builds, prepares
 # the bundled sample data and runs the main job or the tests.
-#   ./tfs.sh demo    render the sample CT and MRI heads (the main job)
+#   ./tfs.sh demo    a presentation video and a comparison video of the sample CT head (the main job)
 #   ./tfs.sh test    build and run every test
 #   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
 #   ./tfs.sh experiments  the fusion experiments behind docs/editing-results.md
@@ -17,6 +17,9 @@ PACKAGES=(
     libvtk9-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
     nlohmann-json3-dev libcli11-dev libspdlog-dev zlib1g-dev
     libgtest-dev libgmock-dev libbenchmark-dev
+    libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libx264-dev ffmpeg
+    libfreetype-dev fonts-dejavu-core
+    qt6-base-dev qt6-charts-dev libgl-dev libqt6opengl6-dev
     xvfb xauth
     invesalius-examples mricron-data
 )
@@ -86,6 +89,14 @@ demo() {
     mkdir -p "$out"
     local cli=$BUILD/studio/tfstudio-cli
     local ct=$ROOT/samples/data/ct-head.nhdr mri=$ROOT/samples/data/mri-head.nii.gz
+    local project=$ROOT/samples/projects/ct-presentation.json
+    # The similarity tweens are solved once, by compare; export takes them from its cache.
+    log "tweening skin -> bone -> skull under translucent skin, linearly and by similarity"
+    log "  (a genetic search per in-between: ~3 min on 2 cores; cached for the next run)"
+    "$cli" compare "$project" -o "$out/compare"
+    log "the focus+context presentation video (512 px, captions, fisheye on the bone)"
+    "$cli" export "$project" -o "$out/presentation.mp4" --size 512 --captions --progress-bar \
+        --cache "$out/compare/.cache"
     log "rendering the sample heads into $out"
     for tf in "$ROOT"/samples/tf/ct-*.json; do
         "$cli" render "$ct" --tf "$tf" --azimuth 180 --elevation 90 --zoom 1.3 --size 512 \
@@ -98,7 +109,10 @@ demo() {
     log "fusing skin and bone by editing images (paper Fig. 1): a genetic search, ~10 s"
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear
-    log "done: images in $out; the fused TF and its report in $out/fuse-skin-bone"
+    log "done: the presentation video $out/presentation.mp4"
+    log "  the comparison video $out/compare/comparison.mp4 (linear left, similarity right),"
+    log "  its plots $out/compare/change.png and $out/compare/{linear,similarity}/similarity.png"
+    log "  images in $out; the fused TF and its report in $out/fuse-skin-bone"
     log "  (comparison.png: sources, best linear TF combination, edit result)"
 }
 

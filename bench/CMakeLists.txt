@@ -19,3 +19,8 @@ target_link_libraries(tfs-bench-render PRIVATE tfs_io tfs_render tfs_tf tfs_core
 # Registers the OpenGL overrides (render window, ray-cast image display) with VTK's factories.
 vtk_module_autoinit(TARGETS tfs-bench-render MODULES
     VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+
+# Video encoding throughput against the ffmpeg command line (docs/benchmarks.md, Encoding).
+add_executable(tfs-bench-encode encode_bench.cpp)
+target_link_libraries(tfs-bench-encode PRIVATE tfs_export tfs_io tfs_render tfs_tf tfs_core
+    CLI11::CLI11)

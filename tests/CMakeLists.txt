@@ -8,6 +8,7 @@ target_compile_definitions(tfs_test_support PRIVATE TFS_DEFAULT_SOURCE_DIR="${PR
     TFS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 tfs_add_test_suite(core tfs_core)
+tfs_add_test_suite(text tfs_text)
 tfs_add_test_suite(tf tfs_tf)
 tfs_add_test_suite(io tfs_io)
 if(TARGET tfs_io_tests)
@@ -20,6 +21,12 @@ tfs_add_test_suite(optimize tfs_optimize)
 tfs_add_test_suite(edit tfs_edit)
 tfs_add_test_suite(selection tfs_selection)
 tfs_add_test_suite(timeline tfs_timeline)
+tfs_add_test_suite(export tfs_export)
+
+# The Qt studio's GUI tests (QTest under the offscreen platform).
+if(TARGET tfs_studio_gui)
+    add_subdirectory(gui)
+endif()
 
 # End-to-end tests of the command-line tool (exit codes, messages, outputs).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

@@ -50,6 +50,7 @@ void addEditCommand(CLI::App& app);
 void addSimilarityCommand(CLI::App& app);
 void addTweenCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
 void addSelectCommand(CLI::App& app);
 void addViewpointCommand(CLI::App& app);
 

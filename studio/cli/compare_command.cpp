@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/export/comparison.h"
 #include "tfs/timeline/export.h"
 #include "tfs/timeline/lod.h"
 #include "tween_flags.h"
@@ -42,7 +43,17 @@ void run(const CompareArgs& a) {
     }
     writeFileAtomic(out / "compare.json", summary.dump(2) + "\n");
     // Orange: linear, green: similarity (mean delta E between consecutive frames).
-    writePng(out / "change.png", timeline::changePlot({&runs[0].metrics, &runs[1].metrics}));
+    writePng(out / "change.png",
+             timeline::changePlot({&runs[0].metrics, &runs[1].metrics}, {"linear", "similarity"}));
+    // The comparison video (docs/export.md): linear left, similarity right, captions on, the
+    // change plot below.
+    video::ComparisonSettings video;
+    video.encoder.fps = animation.fps;
+    const int encoded = video::writeComparison(animation, runs[0].sequence, runs[1].sequence,
+                                               readPng(out / "change.png"), runs[1].durations,
+                                               out / "comparison.mp4", video);
+    std::printf("comparison video: %s (%d frames)\n", (out / "comparison.mp4").string().c_str(),
+                encoded);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     tfs::cli::addSimilarityCommand(app);
     tfs::cli::addTweenCommand(app);
     tfs::cli::addCompareCommand(app);
+    tfs::cli::addExportCommand(app);
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
     // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.
@@ -30,8 +31,8 @@ int main(int argc, char** argv) {
             (void)app.get_subcommand(argv[1]);
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
-                      << "' (expected info, render, edit, similarity, select, viewpoint, tween or "
-                         "compare; see "
+                      << "' (expected info, render, edit, similarity, select, viewpoint, tween, "
+                         "compare or export; see "
                          "--help)\n";
             return 2;
         }

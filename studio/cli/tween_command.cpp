@@ -1,5 +1,6 @@
-// `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear] [--seed N]` renders an
-// animation project (docs/timeline.md): frames, their TFs, display durations and metrics.
+// `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear] [--pace alpha|even]
+// [--seed N]` renders an animation project (docs/timeline.md): frames, their TFs, display durations
+// and metrics.
 #include <cstdio>
 #include <filesystem>
 
@@ -37,7 +38,6 @@ void addTweenCommand(CLI::App& app) {
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", c.outDir, "Output folder")->required();
     sub->add_option("--method", c.method, "similarity or linear: overrides every segment");
-    sub->add_option("--pace", c.pace, "alpha (default; even pacing is not implemented yet)");
     addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });
 }

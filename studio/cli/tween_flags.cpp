@@ -3,6 +3,10 @@
 namespace tfs::cli {
 
 void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
+    sub.add_option("--pace", c.pace,
+                   "alpha (default) or even: re-time the in-betweens to equal image change");
+    sub.add_flag("--monotone-pacing", c.monotonePacing,
+                 "Even pacing keeps S to the keyframes monotone (less even)");
     sub.add_option("--seed", c.seed, "GA seed (default 1)");
     sub.add_option("--generations", c.generations, "GA generations per frame (default 100)");
     sub.add_option("--population", c.population, "GA population (default 50)");

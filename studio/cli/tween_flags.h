@@ -6,7 +6,8 @@
 
 namespace tfs::cli {
 
-/// Registers --seed, --generations, --population, --coherence, --no-warm-start,
+/// Registers --pace, --monotone-pacing, --seed, --generations, --population, --coherence,
+/// --no-warm-start,
 /// --literal-targets and --no-cache on `sub`, filling `choices`.
 void addTweenFlags(CLI::App& sub, timeline::RunChoices& choices);
 

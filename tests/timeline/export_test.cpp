@@ -45,7 +45,10 @@ TEST(Export, RunOptionsRejectBadFlags) {
     EXPECT_THROW(runOptions(c, {}), InputError);
     c.method = "linear";
     EXPECT_EQ(*runOptions(c, {}).method, TweenMethod::Linear);
+    EXPECT_EQ(runOptions(c, {}).pace, Pace::Alpha);
     c.pace = "even";
+    EXPECT_EQ(runOptions(c, {}).pace, Pace::Even);
+    c.pace = "bogus";
     EXPECT_THROW(runOptions(c, {}), InputError);
     c.pace = "alpha";
     c.coherence = -1;

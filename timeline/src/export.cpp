@@ -12,6 +12,7 @@
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/fisheye.h"
 #include "tfs/timeline/lod.h"
+#include "tfs/timeline/pacing.h"
 #include "tfs/timeline/project.h"
 
 namespace tfs::timeline {
@@ -75,7 +76,11 @@ ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& ani
                             {"cache_hit", t.cacheHit},
                             {"re_solved", t.resolved},
                             {"held", t.held},
-                            {"seconds", t.seconds}});
+                            {"seconds", t.seconds},
+                            {"paced", t.paced},
+                            {"pace_cv_before", t.paceBefore},
+                            {"pace_cv_after", t.paceAfter},
+                            {"pace_renders", t.paceRenders}});
     m["segments"] = segments;
     writeFileAtomic(out / "metrics.json", m.dump(2) + "\n");
     std::vector<double> s1, s2, t1, t2;
@@ -85,20 +90,24 @@ ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& ani
         t1.push_back(f.target1);
         t2.push_back(f.target2);
     }
-    writePng(out / "similarity.png", plot({{t1, {240, 150, 150}, true},
-                                           {t2, {150, 150, 240}, true},
-                                           {s1, {200, 30, 30}, false},
-                                           {s2, {30, 30, 200}, false}},
-                                          0.0, 1.0));
+    PlotAxes axes;
+    axes.title = std::string("Similarity to the keyframes, ") +
+                 (options.method ? toString(*options.method) : "per-segment") + " tween" +
+                 (options.pace == Pace::Even ? ", even pacing" : "");
+    axes.yLabel = "similarity S";
+    writePng(out / "similarity.png", plot({{t1, {240, 150, 150}, true, "target, previous"},
+                                           {t2, {150, 150, 240}, true, "target, next"},
+                                           {s1, {200, 30, 30}, false, "S to previous keyframe"},
+                                           {s2, {30, 30, 200}, false, "S to next keyframe"}},
+                                          axes));
     return s;
 }
 
 SequenceOptions runOptions(const RunChoices& c, const std::string& volumeKey) {
     SequenceOptions o;
     if (!c.method.empty()) o.method = parseMethod(c.method, "--method");
-    if (c.pace == "even") throw InputError("--pace", "even pacing is not implemented yet");
-    if (c.pace != "alpha")
-        throw InputError("--pace", "unknown pace '" + c.pace + "' (expected alpha or even)");
+    o.pace = parsePace(c.pace, "--pace");
+    o.monotonePacing = c.monotonePacing;
     if (!(c.coherence >= 0)) throw InputError("--coherence", "must be >= 0");
     if (c.seed) o.tween.optimizer.seed = *c.seed;
     if (c.generations) o.tween.optimizer.maxGenerations = *c.generations;
@@ -123,7 +132,8 @@ std::string volumeKey(const Volume& volume) {
     return "volume-" + contentHash(text);
 }
 
-Image changePlot(const std::vector<const SequenceMetrics*>& runs) {
+Image changePlot(const std::vector<const SequenceMetrics*>& runs,
+                 const std::vector<std::string>& names) {
     static const std::array<std::array<std::uint8_t, 3>, 4> colours{
         {{230, 120, 0}, {0, 150, 60}, {120, 0, 180}, {0, 0, 0}}};
     std::vector<PlotSeries> series;
@@ -135,9 +145,20 @@ Image changePlot(const std::vector<const SequenceMetrics*>& runs) {
             p.values.push_back(runs[r]->frames[j].labChange);
             top = std::max(top, runs[r]->frames[j].labChange);
         }
+        if (r < names.size()) {
+            char cv[48];
+            std::snprintf(cv, sizeof cv, " (CV %.2f)", runs[r]->nonUniformity);
+            p.label = names[r] + cv;
+        }
         series.push_back(p);
     }
-    return plot(series, 0.0, top > 0 ? top * 1.05 : 1.0);
+    PlotAxes axes;
+    axes.yMax = top > 0 ? top * 1.05 : 1.0;
+    axes.xStart = 1;
+    axes.title = "Change between consecutive frames";
+    axes.xLabel = "frame (change from the frame before)";
+    axes.yLabel = "mean delta E (CIELAB)";
+    return plot(series, axes);
 }
 
 LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices) {

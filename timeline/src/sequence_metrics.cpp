@@ -149,48 +149,4 @@ std::string metricsJson(const SequenceMetrics& m) {
            "\n";
 }
 
-Image plot(const std::vector<PlotSeries>& series, double yMin, double yMax, int width, int height) {
-    Image img(width, height);
-    std::fill(img.rgb.begin(), img.rgb.end(), 255);
-    const int margin = 16;
-    auto put = [&](int x, int y, const std::array<std::uint8_t, 3>& c) {
-        if (x < 0 || y < 0 || x >= width || y >= height) return;
-        std::uint8_t* p = img.pixel(x, y);
-        p[0] = c[0];
-        p[1] = c[1];
-        p[2] = c[2];
-    };
-    const std::array<std::uint8_t, 3> black{0, 0, 0};
-    for (int x = margin; x < width - margin / 2; ++x) put(x, height - margin, black);
-    for (int y = margin / 2; y <= height - margin; ++y) put(margin, y, black);
-    std::size_t n = 0;
-    for (const auto& s : series) n = std::max(n, s.values.size());
-    if (n < 2 || !(yMax > yMin)) return img;
-    auto px = [&](double i) {
-        return margin + i / static_cast<double>(n - 1) * (width - 1.5 * margin - margin);
-    };
-    auto py = [&](double v) {
-        const double t = std::clamp((v - yMin) / (yMax - yMin), 0.0, 1.0);
-        return (height - margin) - t * (height - 1.5 * margin - margin / 2.0);
-    };
-    for (const auto& s : series) {
-        for (std::size_t i = 0; i + 1 < s.values.size(); ++i) {
-            const double x0 = px(i), y0 = py(s.values[i]), x1 = px(i + 1), y1 = py(s.values[i + 1]);
-            const int steps = static_cast<int>(std::max(std::abs(x1 - x0), std::abs(y1 - y0))) + 1;
-            for (int k = 0; k <= steps; ++k) {
-                if (s.dashed && (k / 4) % 2 == 1) continue;
-                const double t = static_cast<double>(k) / steps;
-                const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0)));
-                const int y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
-                for (int d = 0; d < 2; ++d) put(x, y + d, s.rgb);  // 2 px thick
-            }
-            for (int dy = -2; dy <= 2; ++dy)  // a marker per sample
-                for (int dx = -2; dx <= 2; ++dx)
-                    put(static_cast<int>(std::lround(x0)) + dx,
-                        static_cast<int>(std::lround(y0)) + dy, s.rgb);
-        }
-    }
-    return img;
-}
-
 }  // namespace tfs::timeline

@@ -13,6 +13,7 @@
 #include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/interpolate.h"
+#include "tfs/timeline/pacing.h"
 
 namespace tfs::timeline {
 
@@ -84,6 +85,19 @@ double termSimilarity(const EditResult& r, std::size_t src) {
 }
 
 }  // namespace
+
+TransferFunction blendForm(const Keyframe& p1, const Keyframe& p2, bool second) {
+    const Keyframe& self = second ? p2 : p1;
+    if (!is2D(p1.tf) || !is2D(p2.tf)) return self.tf;
+    TransferFunction2D tf;
+    tf.name = std::get<TransferFunction2D>(self.tf).name;
+    for (const Keyframe* k : {&p1, &p2})
+        for (TriangleWidget w : std::get<TransferFunction2D>(k->tf).widgets) {
+            if (k != &self) w.maxOpacity = 0.0;
+            tf.widgets.push_back(w);
+        }
+    return tf;
+}
 
 SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, const Keyframe& p2,
                           const Segment& segment, const Camera& camera,
@@ -157,7 +171,7 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     // floor_k: what keyframe k's similarity is already at with the other keyframe alone.
     out.floor1 = metric->similarity(k1, nullptr, k2);
     out.floor2 = metric->similarity(k2, nullptr, k1);
-    TransferFunction prevTf = p1.tf;
+    TransferFunction prevTf = blendForm(p1, p2, false);
     double prevS1 = 1.0, prevS2 = out.floor2;
     Image prevImage = k1;
     for (int i = 1; i < n; ++i) {
@@ -257,6 +271,15 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
         if (options.method) seg.method = *options.method;
         SegmentTween t = tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1],
                                       seg, animation.camera, render, options.tween);
+        if (options.pace == Pace::Even) {
+            PacingOptions pacing;
+            if (options.monotonePacing) pacing.metric = options.tween.metric;
+            pacing.monotoneTolerance = options.tween.monotoneTolerance;
+            paceSegment(volume, animation.keyframes[s], animation.keyframes[s + 1], seg,
+                        animation.camera, render,
+                        seg.method == TweenMethod::Similarity && options.tween.mapTargets, t,
+                        pacing);
+        }
         // Keyframes aim at the other keyframe's floor (a later keyframe belongs to the segment
         // before it, so only the very first opening keyframe takes this segment's floor).
         if (s == 0 && seg.method == TweenMethod::Similarity && options.tween.mapTargets)

@@ -38,12 +38,20 @@ std::vector<int> frameRepeats(const std::vector<double>& seconds, double fps);
 
 /// Writes one video. The output goes to a temporary file beside `path`, renamed onto `path` by
 /// finish(); an encoder destroyed before finish() (an error, a cancel) removes its temporary
-/// file, so no broken file ever appears under the final name.
+/// file, so no broken file ever appears under the final name. The container follows the path's
+/// extension when it can hold the codec (".mov", ".mkv", ...), else the codec's default one; mp4
+/// and mov get +faststart. A PNG sequence's path is a folder: frame_00000.png, ... and
+/// durations.json (fps and each file's seconds), built in a temporary folder and renamed.
 class VideoEncoder {
   public:
-    /// Throws InputError naming the path: folder missing or unwritable, odd size for a yuv420
-    /// codec when padding is impossible, fps <= 0; Error with av_strerror's text when libav
-    /// refuses (e.g. the codec is not in this FFmpeg build).
+    /// Odd sizes are padded for the codecs whose chroma is subsampled: h264, h265 and vp9
+    /// (4:2:0) to even width and height, prores (4:2:2) to even width, by repeating the last
+    /// column and row; the file is then 1 px larger than the frames. GIF holds every distinct
+    /// frame in memory until finish(), since its one palette is built from all of them.
+    /// Throws InputError naming the path: folder missing or unwritable, size <= 0, fps <= 0,
+    /// crf out of range (0..51; vp9 0..63) or an unknown x264/x265 preset,
+    /// a PNG sequence's folder that exists and holds other files; Error with av_strerror's text
+    /// when libav refuses (e.g. the codec is not in this FFmpeg build).
     VideoEncoder(const std::filesystem::path& path, const EncoderSettings& settings);
     ~VideoEncoder();
     VideoEncoder(const VideoEncoder&) = delete;

@@ -27,7 +27,8 @@ struct ExportSummary {
 /// Tweens `animation` (LOD already applied) and writes into `out` (created if missing):
 /// frame_0000.png ..., frame_0000.tf.json ..., durations.json, metrics.json and similarity.png
 /// (S to the previous / next keyframe, red / blue, beside their targets, dashed). Throws
-/// InputError (unwritable folder, the edits) and what tweenAnimation throws.
+/// InputError (unwritable folder, the edits), what tweenAnimation throws, and Error when no font
+/// is found for the plot.
 ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& animation,
                               const SequenceOptions& options, const std::filesystem::path& out);
 
@@ -37,12 +38,11 @@ struct RunChoices {
     std::optional<std::uint64_t> seed;
     std::optional<int> generations, population;
     double coherence = 0.5;
-    bool noWarmStart = false, literalTargets = false, noCache = false;
+    bool noWarmStart = false, literalTargets = false, noCache = false, monotonePacing = false;
 };
 
 /// Options for a run: the cache in OUTDIR/.cache unless noCache. Throws InputError naming the
-/// flag for an unknown method, a pace other than alpha (even pacing is not implemented) or a
-/// negative coherence.
+/// flag for an unknown method, a pace other than alpha or even, or a negative coherence.
 SequenceOptions runOptions(const RunChoices& choices, const std::string& volumeKey);
 
 /// The volume's identity for the tween cache: a hash of its dims, spacing, origin and voxels
@@ -59,7 +59,10 @@ struct LoadedRun {
 };
 LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices);
 
-/// Plot of the consecutive-frame change (mean delta E) of several runs, one colour each.
-Image changePlot(const std::vector<const SequenceMetrics*>& runs);
+/// Plot of the consecutive-frame change (mean delta E) of several runs, one colour each
+/// (orange, green, purple, black), named in the legend with their non-uniformity. Throws Error
+/// when no font is found.
+Image changePlot(const std::vector<const SequenceMetrics*>& runs,
+                 const std::vector<std::string>& names = {});
 
 }  // namespace tfs::timeline

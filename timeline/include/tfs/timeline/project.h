@@ -18,6 +18,8 @@ inline constexpr int kProjectVersion = 1;
 enum class Role { Context, Focus };
 enum class TweenMethod { Linear, Similarity };
 enum class Easing { Linear, Smoothstep, EaseIn, EaseOut };
+/// How in-betweens are timed: at their alphas, or re-timed to equal image change (pacing.h).
+enum class Pace { Alpha, Even };
 
 const char* toString(Role role);
 const char* toString(TweenMethod method);

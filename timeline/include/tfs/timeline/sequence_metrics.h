@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tfs/core/image.h"
+#include "tfs/timeline/plot.h"
 #include "tfs/timeline/tween.h"
 
 namespace tfs::timeline {
@@ -45,15 +46,5 @@ SequenceMetrics measure(const Sequence& sequence, const std::string& metric = "c
 
 /// JSON text of the metrics (see docs/timeline.md).
 std::string metricsJson(const SequenceMetrics& metrics);
-
-/// A simple line plot: each series a polyline over x = 0..n-1, y in [yMin, yMax], on white with
-/// black axes. Colours are 8-bit RGB.
-struct PlotSeries {
-    std::vector<double> values;
-    std::array<std::uint8_t, 3> rgb{0, 0, 0};
-    bool dashed = false;
-};
-Image plot(const std::vector<PlotSeries>& series, double yMin, double yMax, int width = 480,
-           int height = 240);
 
 }  // namespace tfs::timeline

@@ -54,6 +54,11 @@ struct SegmentTween {
     int resolved = 0, held = 0;  ///< frames the monotonicity fix touched
     double seconds = 0;          ///< wall clock, the solve or the cache read and re-render
     std::string cacheKey;        ///< hex content hash (empty without a cache)
+    /// Even pacing: the coefficient of variation of the segment's delta E steps at the solved
+    /// alphas and after re-timing (both 0 when not paced).
+    bool paced = false;
+    double paceBefore = 0, paceAfter = 0;
+    int paceRenders = 0;  ///< path renders the pacing spent
 };
 
 /// Tweens one segment from p1 to p2. `camera` is the animation's (keyframe cameras override it
@@ -66,6 +71,10 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
 struct SequenceOptions {
     TweenOptions tween;
     std::optional<TweenMethod> method;  ///< overrides every segment's method
+    Pace pace = Pace::Alpha;            ///< Even: re-time every segment (pacing.h)
+    /// Even pacing keeps S to the keyframes monotone (tween.metric, tween.monotoneTolerance),
+    /// at some cost in evenness; see PacingOptions::metric.
+    bool monotonePacing = false;
 };
 
 struct Sequence {
@@ -79,6 +88,12 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
 
 /// The render settings of an animation's frames (its size; the engine's defaults otherwise).
 RenderSettings renderSettings(const Animation& animation);
+
+/// Keyframe p1's (second = false) or p2's TF as a similarity in-between of the two holds it:
+/// for 2D TFs both keyframes' widgets, p1's first, the other keyframe's at zero opacity (which
+/// renders the same), so that it seeds the blend's genome and interpolates widget by widget
+/// with the solved frames. 1D TFs are returned unchanged.
+TransferFunction blendForm(const Keyframe& p1, const Keyframe& p2, bool second);
 
 /// FNV-1a 64 of the text, as 16 hex digits.
 std::string contentHash(const std::string& text);

@@ -1,0 +1,286 @@
+#include "edit_workspace.h"
+
+#include <QAction>
+#include <QDataStream>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "edit_runner.h"
+#include "qt_image.h"
+#include "render_controller.h"
+#include "source_slot_widget.h"
+#include "studio_model.h"
+#include "tfs/core/error.h"
+#include "viewpoint_search.h"
+#include "viewport_widget.h"
+
+namespace tfs::gui {
+
+EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWidget* parent)
+    : QWidget(parent),
+      model_(model),
+      renders_(renders),
+      runner_(new EditRunner(this)),
+      viewport_(new ViewportWidget(this)),
+      run_(new QPushButton(tr("Run edit"), this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      progress_(new QProgressBar(this)),
+      status_(new QLabel(this)),
+      history_(new QListWidget(this)),
+      size_(new QSpinBox(this)),
+      generations_(new QSpinBox(this)) {
+    auto* slotsHost = new QWidget(this);
+    slotsLayout_ = new QHBoxLayout(slotsHost);
+    slotsLayout_->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(slotsHost);
+    scroll->setWidgetResizable(true);
+    auto* addSource = new QPushButton(tr("Add source TF..."), this);
+    auto* sourcesBox = new QWidget(this);
+    auto* sourcesColumn = new QVBoxLayout(sourcesBox);
+    sourcesColumn->setContentsMargins(0, 0, 0, 0);
+    sourcesColumn->addWidget(new QLabel(tr("<b>Sources</b>: select features, set votes"), this));
+    sourcesColumn->addWidget(scroll, 1);
+    sourcesColumn->addWidget(addSource, 0, Qt::AlignLeft);
+
+    size_->setRange(32, 512);
+    size_->setValue(model_->editSettings().size);
+    size_->setSuffix(tr(" px"));
+    generations_->setRange(1, 1000);
+    generations_->setValue(model_->editSettings().generations);
+    cancel_->setEnabled(false);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    auto* settings = new QFormLayout;
+    settings->addRow(tr("Edit size"), size_);
+    settings->addRow(tr("Generations"), generations_);
+    auto* bestView = new QPushButton(tr("Best viewpoint"), this);
+    bestView->setToolTip(
+        tr("Turn the camera to the view that shows the selected features (or "
+           "the whole target) best, by viewpoint entropy"));
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(bestView);
+    buttons->addWidget(run_);
+    buttons->addWidget(cancel_);
+    auto* targetBox = new QWidget(this);
+    auto* targetColumn = new QVBoxLayout(targetBox);
+    targetColumn->setContentsMargins(0, 0, 0, 0);
+    targetColumn->addWidget(new QLabel(tr("<b>Target</b>: drag to orbit, wheel to zoom"), this));
+    targetColumn->addWidget(viewport_, 1);
+    targetColumn->addLayout(settings);
+    targetColumn->addLayout(buttons);
+    targetColumn->addWidget(progress_);
+    targetColumn->addWidget(status_);
+
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    split->addWidget(sourcesBox);
+    split->addWidget(targetBox);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    history_->setViewMode(QListView::IconMode);
+    history_->setFlow(QListView::LeftToRight);
+    history_->setWrapping(false);
+    history_->setIconSize({72, 72});
+    history_->setFixedHeight(118);
+    history_->setToolTip(
+        tr("History: double-click to make a TF the target; right-click to "
+           "add it as a source"));
+    history_->setContextMenuPolicy(Qt::ActionsContextMenu);
+    history_->setDragEnabled(true);
+    history_->setDragDropMode(QAbstractItemView::DragOnly);
+    setAcceptDrops(true);
+    auto* asSource = new QAction(tr("Add as source"), history_);
+    history_->addAction(asSource);
+    connect(asSource, &QAction::triggered, this, [this] {
+        const int i = history_->currentRow();
+        if (i >= 0 && i < int(model_->history().size()))
+            model_->addSource(model_->history()[i].tf, model_->history()[i].label);
+    });
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(split, 1);
+    layout->addWidget(new QLabel(tr("<b>History</b> (double-click: use as target)"), this));
+    layout->addWidget(history_);
+
+    connect(addSource, &QPushButton::clicked, this, &EditWorkspace::addSourceDialog);
+    connect(run_, &QPushButton::clicked, this, &EditWorkspace::runEdit);
+    connect(bestView, &QPushButton::clicked, this, &EditWorkspace::bestViewpoint);
+    connect(cancel_, &QPushButton::clicked, runner_, &EditRunner::cancel);
+    connect(size_, &QSpinBox::valueChanged, model_, &StudioModel::setEditSize);
+    connect(generations_, &QSpinBox::valueChanged, this,
+            [this](int v) { model_->editSettings().generations = v; });
+    connect(viewport_, &ViewportWidget::cameraEdited, renders_,
+            [this](const Camera& c, bool interactive) { renders_->setCamera(c, interactive); });
+    connect(renders_, &RenderController::viewportRendered, viewport_, &ViewportWidget::setImage);
+    connect(model_, &StudioModel::cameraChanged, this,
+            [this] { viewport_->setCamera(model_->camera()); });
+    connect(model_, &StudioModel::sourcesChanged, this, &EditWorkspace::rebuildSlots);
+    connect(model_, &StudioModel::sourceChanged, this, [this](int i) {
+        if (i < int(slots_.size())) slots_[i]->refresh();
+    });
+    connect(model_, &StudioModel::historyChanged, this, &EditWorkspace::rebuildHistory);
+    connect(history_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) {
+        const int i = history_->row(item);
+        if (i >= 0 && i < int(model_->history().size()))
+            model_->changeTargetTf(model_->history()[i].tf,
+                                   tr("Use %1").arg(model_->history()[i].label));
+    });
+    connect(runner_, &EditRunner::progress, this, [this](int gen, int max, double best, double) {
+        progress_->setRange(0, max);
+        progress_->setValue(std::min(gen, max));
+        status_->setText(
+            tr("generation %1 / %2, best energy %3").arg(gen).arg(max).arg(best, 0, 'f', 4));
+    });
+    connect(runner_, &EditRunner::preview, this, [this](const QImage& image) {
+        preview_ = image;
+        viewport_->setImage(image);
+    });
+    connect(runner_, &EditRunner::finished, this, &EditWorkspace::onFinished);
+    connect(runner_, &EditRunner::cancelled, this, [this] {
+        setRunning(false);
+        status_->setText(tr("Cancelled: the target is unchanged"));
+        viewport_->setImage(renders_->viewportImage());
+    });
+    connect(runner_, &EditRunner::failed, this, [this](const QString& message) {
+        setRunning(false);
+        status_->setText(tr("Edit failed"));
+        viewport_->setImage(renders_->viewportImage());
+        emit model_->error(message);
+    });
+    viewport_->setCamera(model_->camera());
+}
+
+namespace {
+
+constexpr const char* kItemMime = "application/x-qabstractitemmodeldatalist";
+
+}  // namespace
+
+void EditWorkspace::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->source() == history_ && event->mimeData()->hasFormat(kItemMime))
+        event->acceptProposedAction();
+    else
+        event->ignore();  // files go on to the main window
+}
+
+void EditWorkspace::dropEvent(QDropEvent* event) {
+    if (event->source() != history_) return event->ignore();
+    // Qt's item-model drag format: (row, column, role map) per dragged item.
+    QByteArray encoded = event->mimeData()->data(kItemMime);
+    QDataStream stream(&encoded, QIODevice::ReadOnly);
+    while (!stream.atEnd()) {
+        int row = 0, column = 0;
+        QMap<int, QVariant> roles;
+        stream >> row >> column >> roles;
+        if (row >= 0 && row < int(model_->history().size()))
+            model_->addSource(model_->history()[row].tf, model_->history()[row].label);
+    }
+    event->acceptProposedAction();
+}
+
+SourceSlotWidget* EditWorkspace::slotWidget(int index) const {
+    return index >= 0 && index < int(slots_.size()) ? slots_[index] : nullptr;
+}
+
+void EditWorkspace::addSourceDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Add source TF"), {},
+                                                      tr("ParaView presets (*.json)"));
+    if (!path.isEmpty()) model_->addSourceFromFile(path);
+}
+
+void EditWorkspace::rebuildSlots() {
+    for (SourceSlotWidget* w : slots_) {
+        // Not deleted at once: the slot's own remove button may be what triggered this.
+        slotsLayout_->removeWidget(w);
+        w->hide();
+        w->deleteLater();
+    }
+    slots_.clear();
+    for (int i = 0; i < int(model_->sources().size()); ++i) {
+        auto* w = new SourceSlotWidget(model_, i, this);
+        w->setMinimumWidth(220);
+        slotsLayout_->addWidget(w);
+        slots_.push_back(w);
+    }
+}
+
+void EditWorkspace::rebuildHistory() {
+    const auto& items = model_->history();
+    while (history_->count() > int(items.size())) delete history_->takeItem(history_->count() - 1);
+    for (int i = 0; i < int(items.size()); ++i) {
+        if (i >= history_->count()) history_->addItem(new QListWidgetItem);
+        QListWidgetItem* item = history_->item(i);
+        item->setText(items[i].label);
+        item->setToolTip(describeTf(items[i].tf));
+        QPixmap pixmap =
+            items[i].thumbnail.isNull() ? QPixmap(72, 72) : QPixmap::fromImage(items[i].thumbnail);
+        if (items[i].thumbnail.isNull()) pixmap.fill(QColor(40, 40, 46));
+        item->setIcon(QIcon(pixmap));
+    }
+}
+
+void EditWorkspace::bestViewpoint() {
+    if (!model_->volume() || !model_->targetTf()) return;
+    std::vector<SelectedFeature> features;
+    for (const SourceSlot& slot : model_->sources())
+        if (slot.mask && slot.maskCamera) features.push_back({*slot.maskCamera, *slot.mask});
+    status_->setText(tr("searching the best viewpoint..."));
+    findBestViewAsync(
+        this, model_->volume(), *model_->targetTf(), std::move(features), model_->camera().zoom,
+        [this](const Camera& camera, double score) {
+            status_->setText(tr("best viewpoint: azimuth %1, elevation %2 (entropy %3)")
+                                 .arg(camera.azimuth, 0, 'f', 0)
+                                 .arg(camera.elevation, 0, 'f', 0)
+                                 .arg(score, 0, 'f', 3));
+            renders_->setCamera(camera, false);
+        },
+        [this](const QString& message) { emit model_->error(message); });
+}
+
+void EditWorkspace::setRunning(bool running) {
+    run_->setEnabled(!running);
+    cancel_->setEnabled(running);
+}
+
+void EditWorkspace::runEdit() {
+    if (runner_->running()) return;
+    {
+        const QSignalBlocker b1(size_), b2(generations_);
+        size_->setValue(model_->editSettings().size);
+        generations_->setValue(model_->editSettings().generations);
+    }
+    try {
+        EditRequest request = model_->buildRequest();
+        QStringList ops;
+        for (const EditOperation& op : request.operations) ops << toString(op.op);
+        runningOps_ = ops.join('+');
+        progress_->setRange(0, request.optimizerSettings.maxGenerations);
+        progress_->setValue(0);
+        status_->setText(tr("searching..."));
+        setRunning(runner_->start(model_->volume(), std::move(request)));
+    } catch (const Error& e) {
+        emit model_->error(QString::fromStdString(e.what()));
+    }
+}
+
+void EditWorkspace::onFinished(std::shared_ptr<const EditResult> result) {
+    setRunning(false);
+    progress_->setValue(progress_->maximum());
+    status_->setText(tr("energy %1 (linear %2), %3 generations, %4 s")
+                         .arg(result->energy, 0, 'f', 4)
+                         .arg(result->linear.energy, 0, 'f', 4)
+                         .arg(result->generations)
+                         .arg(result->seconds, 0, 'f', 1));
+    model_->changeTargetTf(result->tf, tr("Edit (%1)").arg(runningOps_));
+}
+
+}  // namespace tfs::gui

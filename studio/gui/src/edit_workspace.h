@@ -1,0 +1,73 @@
+#pragma once
+// The editing workspace (paper Fig. 2a): source slots with their images and selection tools,
+// the target view, the Run/Cancel controls with live progress, and the history strip.
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "tfs/edit/edit.h"
+
+class QHBoxLayout;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace tfs::gui {
+
+class EditRunner;
+class RenderController;
+class SourceSlotWidget;
+class StudioModel;
+class ViewportWidget;
+
+class EditWorkspace : public QWidget {
+    Q_OBJECT
+  public:
+    EditWorkspace(StudioModel* model, RenderController* renders, QWidget* parent = nullptr);
+
+    [[nodiscard]] ViewportWidget* viewport() const { return viewport_; }
+    [[nodiscard]] SourceSlotWidget* slotWidget(int index) const;
+    [[nodiscard]] QPushButton* runButton() const { return run_; }
+    [[nodiscard]] QPushButton* cancelButton() const { return cancel_; }
+    [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
+    [[nodiscard]] QListWidget* historyStrip() const { return history_; }
+    [[nodiscard]] EditRunner* runner() const { return runner_; }
+    [[nodiscard]] const QImage& previewImage() const { return preview_; }
+
+  public slots:
+    void runEdit();
+    void addSourceDialog();
+    /// Turns the camera to the best view by viewpoint entropy (asynchronously).
+    void bestViewpoint();
+
+  protected:
+    /// A history item dropped on the workspace becomes a source.
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+  private:
+    void rebuildSlots();
+    void rebuildHistory();
+    void onFinished(std::shared_ptr<const EditResult> result);
+    void setRunning(bool running);
+
+    StudioModel* model_;
+    RenderController* renders_;
+    EditRunner* runner_;
+    ViewportWidget* viewport_;
+    QHBoxLayout* slotsLayout_;
+    std::vector<SourceSlotWidget*> slots_;
+    QPushButton* run_;
+    QPushButton* cancel_;
+    QProgressBar* progress_;
+    QLabel* status_;
+    QListWidget* history_;
+    QSpinBox* size_;
+    QSpinBox* generations_;
+    QImage preview_;
+    QString runningOps_;  ///< "fuse+delete": names the undo step
+};
+
+}  // namespace tfs::gui

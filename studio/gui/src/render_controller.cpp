@@ -1,0 +1,79 @@
+#include "render_controller.h"
+
+#include "studio_model.h"
+
+namespace tfs::gui {
+
+RenderController::RenderController(StudioModel* model, QObject* parent)
+    : QObject(parent), model_(model) {
+    connect(&renderer_, &AsyncRenderer::rendered, this, &RenderController::onRendered);
+    connect(&renderer_, &AsyncRenderer::failed, model_,
+            [this](int, const QString& message) { emit model_->error(message); });
+    connect(model_, &StudioModel::volumeChanged, this, [this] {
+        renderViewport(fullSize_);
+        renderAllSources();
+        thumbnailsAsked_.clear();
+        model_->clearThumbnails();
+    });
+    connect(model_, &StudioModel::targetChanged, this, [this] { renderViewport(fullSize_); });
+    connect(model_, &StudioModel::sourcesChanged, this, &RenderController::renderAllSources);
+    connect(model_, &StudioModel::sourceChanged, this, [this](int i) {
+        if (i < int(model_->sources().size()) && !model_->sources()[i].image) renderSource(i);
+    });
+    connect(model_, &StudioModel::historyChanged, this, &RenderController::renderMissingThumbnails);
+}
+
+void RenderController::setViewportSizes(int full, int interactive) {
+    fullSize_ = full;
+    interactiveSize_ = interactive;
+}
+
+void RenderController::setCamera(const Camera& camera, bool interactive) {
+    model_->setCamera(camera);
+    renderViewport(interactive ? interactiveSize_ : fullSize_);
+    // Sources follow the camera once the drag ends (their masks belong to the old view).
+    if (!interactive) renderAllSources();
+}
+
+void RenderController::renderViewport(int size) {
+    if (!model_->volume() || !model_->targetTf()) return;
+    lastViewportSize_ = size;
+    renderer_.request(Viewport, {model_->volume(), *model_->targetTf(), model_->camera(), size});
+}
+
+void RenderController::renderSource(int index) {
+    if (!model_->volume()) return;
+    const SourceSlot& slot = model_->sources()[index];
+    renderer_.request(SourceBase + index,
+                      {model_->volume(), slot.tf, model_->camera(), model_->editSettings().size});
+}
+
+void RenderController::renderAllSources() {
+    for (int i = 0; i < int(model_->sources().size()); ++i) renderSource(i);
+}
+
+void RenderController::renderMissingThumbnails() {
+    if (!model_->volume()) return;
+    const auto& history = model_->history();
+    for (int i = 0; i < int(history.size()); ++i)
+        if (history[i].thumbnail.isNull() && !thumbnailsAsked_.contains(i)) {
+            thumbnailsAsked_.insert(i);
+            renderer_.request(HistoryBase + i,
+                              {model_->volume(), history[i].tf, model_->camera(), thumbnailSize_});
+        }
+}
+
+void RenderController::onRendered(int channel, const QImage& image,
+                                  std::shared_ptr<const Image> raw) {
+    if (channel == Viewport) {
+        viewport_ = image;
+        emit viewportRendered(image);
+    } else if (channel >= HistoryBase) {
+        thumbnailsAsked_.remove(channel - HistoryBase);
+        model_->setHistoryThumbnail(channel - HistoryBase, image);
+    } else if (channel >= SourceBase) {
+        model_->setSourceImage(channel - SourceBase, std::move(raw));
+    }
+}
+
+}  // namespace tfs::gui

@@ -1,0 +1,207 @@
+#include "studio_model.h"
+
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QtConcurrent>
+
+#include "tfs/core/error.h"
+#include "tfs/io/volume_io.h"
+#include "tfs/tf/tf_io.h"
+#include "undo_commands.h"
+#include "worker_priority.h"
+
+namespace tfs::gui {
+namespace {
+
+struct LoadOutcome {
+    std::shared_ptr<const PreparedVolume> volume;
+    QString error;
+};
+
+}  // namespace
+
+StudioModel::StudioModel(QObject* parent) : QObject(parent) {
+    // The sample project's view of the CT head: face on, slightly magnified.
+    camera_.azimuth = 180;
+    camera_.elevation = 90;
+    camera_.zoom = 1.3;
+}
+
+StudioModel::~StudioModel() = default;
+
+void StudioModel::openVolume(const QString& path) {
+    if (loading_) {
+        emit error(tr("%1: still loading the previous volume").arg(path));
+        return;
+    }
+    loading_ = true;
+    auto* watcher = new QFutureWatcher<LoadOutcome>(this);
+    connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this, [this, watcher, path] {
+        const LoadOutcome outcome = watcher->result();
+        watcher->deleteLater();
+        loading_ = false;
+        if (!outcome.volume) {
+            emit error(outcome.error);
+            return;
+        }
+        volume_ = outcome.volume;
+        volumePath_ = path;
+        emit volumeChanged();
+        emit info(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    });
+    watcher->setFuture(QtConcurrent::run([path]() -> LoadOutcome {
+        lowerThreadPriority();
+        try {
+            return {std::make_shared<const PreparedVolume>(loadVolume(path.toStdString())), {}};
+        } catch (const std::exception& e) {
+            return {nullptr, QString::fromStdString(e.what())};
+        }
+    }));
+}
+
+void StudioModel::setVolume(Volume volume, const QString& path) {
+    volume_ = std::make_shared<const PreparedVolume>(std::move(volume));
+    volumePath_ = path;
+    emit volumeChanged();
+}
+
+void StudioModel::setCamera(const Camera& camera) {
+    camera_ = camera;
+    emit cameraChanged();
+}
+
+void StudioModel::setTargetTf(const TransferFunction& tf) {
+    target_ = tf;
+    emit targetChanged();
+}
+
+void StudioModel::changeTargetTf(const TransferFunction& tf, const QString& text) {
+    undo_.push(new SetTargetTfCommand(this, target_, tf, text));
+    addHistory(tf, text);
+}
+
+bool StudioModel::addSourceFromFile(const QString& path) {
+    try {
+        addSource(loadTransferFunction(path.toStdString()), QFileInfo(path).completeBaseName());
+        return true;
+    } catch (const std::exception& e) {
+        emit error(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+void StudioModel::addSource(const TransferFunction& tf, const QString& label) {
+    if (!sources_.empty() && is2D(tf) != is2D(sources_.front().tf)) {
+        emit error(tr("%1: the sources must all be 1D or all 2D TFs").arg(label));
+        return;
+    }
+    SourceSlot slot;
+    slot.label = label;
+    slot.tf = tf;
+    sources_.push_back(std::move(slot));
+    if (!target_) setTargetTf(tf);
+    addHistory(tf, label);
+    emit sourcesChanged();
+}
+
+void StudioModel::removeSource(int index) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_.erase(sources_.begin() + index);
+    emit sourcesChanged();
+}
+
+void StudioModel::setSourceImage(int index, std::shared_ptr<const Image> image) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    SourceSlot& slot = sources_[index];
+    // A mask drawn at another size no longer matches the image it was drawn on.
+    if (slot.mask && image && (slot.mask->width != image->width))
+        slot.mask.reset(), slot.maskCamera.reset();
+    slot.image = std::move(image);
+    emit sourceChanged(index);
+}
+
+void StudioModel::setSourceMask(int index, std::optional<Mask> mask) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].mask = std::move(mask);
+    sources_[index].maskCamera = sources_[index].mask ? std::optional(camera_) : std::nullopt;
+    emit sourceChanged(index);
+}
+
+void StudioModel::setSourceOp(int index, EditOp op) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].op = op;
+    emit sourceChanged(index);
+}
+
+void StudioModel::setSourceVote(int index, double vote) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].vote = vote;
+    emit sourceChanged(index);
+}
+
+void StudioModel::setSourceTf(int index, const TransferFunction& tf) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].tf = tf;
+    sources_[index].image.reset();
+    emit sourceChanged(index);
+}
+
+void StudioModel::addHistory(const TransferFunction& tf, const QString& label,
+                             const QImage& thumb) {
+    history_.push_back({label, tf, thumb});
+    emit historyChanged();
+}
+
+void StudioModel::setHistoryThumbnail(int index, const QImage& thumb) {
+    if (index < 0 || index >= int(history_.size())) return;
+    history_[index].thumbnail = thumb;
+    emit historyChanged();
+}
+
+void StudioModel::setEditSize(int size) {
+    if (size == settings_.size) return;
+    settings_.size = size;
+    for (int i = 0; i < int(sources_.size()); ++i) {
+        sources_[i].image.reset();
+        sources_[i].mask.reset();
+        sources_[i].maskCamera.reset();
+        emit sourceChanged(i);
+    }
+}
+
+void StudioModel::clearThumbnails() {
+    for (HistoryItem& item : history_) item.thumbnail = QImage();
+    emit historyChanged();
+}
+
+EditRequest StudioModel::buildRequest() const {
+    if (!volume_) throw InputError("no volume is open");
+    EditRequest request;
+    request.camera = camera_;
+    request.render.width = request.render.height = settings_.size;
+    request.metric = settings_.metric;
+    request.optimizerSettings.maxGenerations = settings_.generations;
+    request.optimizerSettings.population = settings_.population;
+    request.optimizerSettings.seed = settings_.seed;
+    // One operation per kind, in the order fuse, blend, delete, as the edit spec groups them.
+    for (EditOp op : {EditOp::Fuse, EditOp::Blend, EditOp::Delete}) {
+        EditOperation operation;
+        operation.op = op;
+        for (const SourceSlot& slot : sources_) {
+            if (slot.op != op || (op != EditOp::Blend && !slot.mask)) continue;
+            EditSource source;
+            source.label = slot.label.toStdString();
+            source.tf = slot.tf;
+            source.weight = slot.vote;
+            source.mask = slot.mask;
+            source.camera = slot.maskCamera;
+            operation.sources.push_back(std::move(source));
+        }
+        if (!operation.sources.empty()) request.operations.push_back(std::move(operation));
+    }
+    if (request.operations.empty())
+        throw InputError("select a region on at least one source (rectangle tool) first");
+    return request;
+}
+
+}  // namespace tfs::gui

@@ -1,0 +1,116 @@
+#pragma once
+// The studio's document: the open volume, the common camera, the target TF, the source slots
+// of the editing workspace and the history of every TF loaded or produced. Widgets observe it
+// through signals; every change of a TF that the user makes goes through the undo stack.
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "tfs/core/camera.h"
+#include "tfs/edit/edit.h"
+#include "tfs/render/renderer.h"
+#include "tfs/tf/transfer_function.h"
+
+namespace tfs::gui {
+
+struct SourceSlot {
+    QString label;
+    TransferFunction tf;
+    EditOp op = EditOp::Fuse;
+    double vote = 1.0;         ///< fuse: V_k; blend: alpha_k
+    std::optional<Mask> mask;  ///< at the edit size, drawn in `maskCamera`
+    std::optional<Camera> maskCamera;
+    std::shared_ptr<const Image> image;  ///< rendered at the edit size from the camera
+};
+
+struct HistoryItem {
+    QString label;
+    TransferFunction tf;
+    QImage thumbnail;
+};
+
+/// The search settings the workspace exposes (small defaults: the GUI wants answers in seconds).
+struct EditSettings {
+    int size = 128;
+    int generations = 40;
+    int population = 40;
+    std::uint64_t seed = 1;
+    std::string metric = "contour";
+};
+
+class StudioModel : public QObject {
+    Q_OBJECT
+  public:
+    explicit StudioModel(QObject* parent = nullptr);
+    ~StudioModel() override;
+
+    /// Loads and prepares the volume on a worker thread; volumeChanged on success, error() with
+    /// the reader's one-line message otherwise (the current volume stays).
+    void openVolume(const QString& path);
+    /// Takes a volume already in memory (tests, tools). Throws InputError when it is invalid.
+    void setVolume(Volume volume, const QString& path);
+    [[nodiscard]] bool loading() const { return loading_; }
+    [[nodiscard]] std::shared_ptr<const PreparedVolume> volume() const { return volume_; }
+    [[nodiscard]] QString volumePath() const { return volumePath_; }
+
+    [[nodiscard]] const Camera& camera() const { return camera_; }
+    void setCamera(const Camera& camera);
+
+    [[nodiscard]] const std::optional<TransferFunction>& targetTf() const { return target_; }
+    /// Sets the target without undo (the undo commands call it). Adds nothing to history.
+    void setTargetTf(const TransferFunction& tf);
+    /// A user-level change: pushed on the undo stack as `text`, recorded in the history.
+    void changeTargetTf(const TransferFunction& tf, const QString& text);
+
+    /// Loads a ParaView preset as a new source slot; error() on a bad file. Returns success.
+    bool addSourceFromFile(const QString& path);
+    void addSource(const TransferFunction& tf, const QString& label);
+    void removeSource(int index);
+    [[nodiscard]] const std::vector<SourceSlot>& sources() const { return sources_; }
+    void setSourceImage(int index, std::shared_ptr<const Image> image);
+    void setSourceMask(int index, std::optional<Mask> mask);
+    void setSourceOp(int index, EditOp op);
+    void setSourceVote(int index, double vote);
+    void setSourceTf(int index, const TransferFunction& tf);
+
+    [[nodiscard]] const std::vector<HistoryItem>& history() const { return history_; }
+    void addHistory(const TransferFunction& tf, const QString& label, const QImage& thumb = {});
+    void setHistoryThumbnail(int index, const QImage& thumb);
+    void clearThumbnails();
+
+    EditSettings& editSettings() { return settings_; }
+    /// Changes the edit size: the source images are re-rendered and their masks dropped.
+    void setEditSize(int size);
+    /// The edit request of the current slots (those with a mask; a blend needs exactly two).
+    /// Throws InputError when no source is selected or the volume is missing.
+    [[nodiscard]] EditRequest buildRequest() const;
+
+    QUndoStack* undoStack() { return &undo_; }
+
+  signals:
+    void volumeChanged();
+    void cameraChanged();
+    void targetChanged();
+    void sourcesChanged();          ///< a slot was added or removed
+    void sourceChanged(int index);  ///< one slot's TF, mask, op, vote or image
+    void historyChanged();
+    void error(const QString& message);
+    void info(const QString& message);
+
+  private:
+    std::shared_ptr<const PreparedVolume> volume_;
+    QString volumePath_;
+    bool loading_ = false;
+    Camera camera_;
+    std::optional<TransferFunction> target_;
+    std::vector<SourceSlot> sources_;
+    std::vector<HistoryItem> history_;
+    EditSettings settings_;
+    QUndoStack undo_;
+};
+
+}  // namespace tfs::gui

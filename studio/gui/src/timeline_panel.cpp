@@ -1,0 +1,347 @@
+#include "timeline_panel.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+#include <algorithm>
+#include <optional>
+
+#include "async_renderer.h"
+#include "duration_ruler.h"
+#include "studio_model.h"
+#include "tfs/core/error.h"
+#include "tfs/timeline/lod.h"
+#include "timeline_model.h"
+#include "tween_runner.h"
+#include "viewport_widget.h"
+#include "worker_priority.h"
+
+namespace tfs::gui {
+
+TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidget* parent)
+    : QWidget(parent),
+      studio_(studio),
+      timeline_(timeline),
+      runner_(new TweenRunner(this)),
+      thumbs_(new AsyncRenderer(this)),
+      keys_(new QListWidget(this)),
+      table_(new QTableWidget(0, 3, this)),
+      generate_(new QPushButton(tr("Generate tweens"), this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      play_(new QPushButton(tr("Play"), this)),
+      progress_(new QProgressBar(this)),
+      scrub_(new QSlider(Qt::Horizontal, this)),
+      frameLabel_(new QLabel(this)),
+      preview_(new ViewportWidget(this)),
+      ruler_(new DurationRuler(this)),
+      frameSize_(new QSpinBox(this)),
+      distortion_(new QDoubleSpinBox(this)),
+      hold_(new QDoubleSpinBox(this)),
+      timer_(new QTimer(this)) {
+    keys_->setViewMode(QListView::IconMode);
+    keys_->setFlow(QListView::LeftToRight);
+    keys_->setWrapping(false);
+    keys_->setIconSize({96, 96});
+    keys_->setFixedHeight(140);
+    table_->setHorizontalHeaderLabels({tr("Segment"), tr("Method"), tr("Frames")});
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->verticalHeader()->hide();
+    auto* addKey = new QPushButton(tr("Add target as keyframe"), this);
+    auto* removeKey = new QPushButton(tr("Remove keyframe"), this);
+    auto* mergeKeys = new QPushButton(tr("Merge selected (LOD)"), this);
+    mergeKeys->setToolTip(tr("Fuse successive keyframes (ctrl/shift-click to select) into one"));
+    keys_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    cancel_->setEnabled(false);
+    frameSize_->setRange(32, 1024);
+    frameSize_->setValue(timeline_->frameSize);
+    frameSize_->setSuffix(tr(" px"));
+    distortion_->setRange(0, 20);
+    distortion_->setToolTip(tr("Fisheye distortion around the selected keyframe (0 = off)"));
+    preview_->setPlaceholder(tr("Generate the tweens to preview the animation"));
+    scrub_->setEnabled(false);
+
+    auto* keyButtons = new QHBoxLayout;
+    keyButtons->addWidget(addKey);
+    keyButtons->addWidget(removeKey);
+    keyButtons->addWidget(mergeKeys);
+    keyButtons->addStretch(1);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Frame size"), frameSize_);
+    form->addRow(tr("Fisheye distortion"), distortion_);
+    form->addRow(tr("Hold of the selected keyframe"), hold_);
+    auto* runButtons = new QHBoxLayout;
+    runButtons->addWidget(generate_);
+    runButtons->addWidget(cancel_);
+    auto* left = new QVBoxLayout;
+    left->addWidget(new QLabel(tr("<b>Segments</b>"), this));
+    left->addWidget(table_, 1);
+    left->addLayout(form);
+    left->addLayout(runButtons);
+    left->addWidget(progress_);
+    auto* playRow = new QHBoxLayout;
+    playRow->addWidget(play_);
+    playRow->addWidget(scrub_, 1);
+    playRow->addWidget(frameLabel_);
+    auto* right = new QVBoxLayout;
+    right->addWidget(preview_, 1);
+    right->addWidget(ruler_);
+    right->addLayout(playRow);
+    auto* middle = new QHBoxLayout;
+    middle->addLayout(left, 2);
+    middle->addLayout(right, 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(new QLabel(tr("<b>Keyframes</b>"), this));
+    layout->addWidget(keys_);
+    layout->addLayout(keyButtons);
+    layout->addLayout(middle, 1);
+
+    connect(addKey, &QPushButton::clicked, this, &TimelinePanel::addTargetAsKeyframe);
+    connect(removeKey, &QPushButton::clicked, this,
+            [this] { timeline_->removeKeyframe(keys_->currentRow()); });
+    connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
+    connect(mergeKeys, &QPushButton::clicked, this, &TimelinePanel::mergeSelected);
+    connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
+    connect(frameSize_, &QSpinBox::valueChanged, this, [this](int v) { timeline_->frameSize = v; });
+    connect(distortion_, &QDoubleSpinBox::valueChanged, this, [this](double d) {
+        timeline_->fisheyeDistortion = d;
+        timeline_->fisheyeFocus = std::max(0, keys_->currentRow());
+        updateRuler();
+    });
+    hold_->setRange(0, 60);
+    hold_->setSingleStep(0.25);
+    hold_->setSuffix(tr(" s"));
+    connect(hold_, &QDoubleSpinBox::valueChanged, this,
+            [this](double s) { timeline_->setHold(keys_->currentRow(), s); });
+    connect(keys_, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (row < 0) return;
+        const QSignalBlocker block(hold_);
+        hold_->setValue(timeline_->keyframes()[row].hold);
+        timeline_->fisheyeFocus = row;
+        updateRuler();
+    });
+    connect(ruler_, &DurationRuler::frameClicked, scrub_, &QSlider::setValue);
+    connect(timeline_, &TimelineModel::keyframesChanged, this, [this] {
+        rebuildKeyframes();
+        rebuildSegments();
+        renderThumbnails();
+    });
+    connect(timeline_, &TimelineModel::thumbnailChanged, this, &TimelinePanel::rebuildKeyframes);
+    connect(studio_, &StudioModel::volumeChanged, this, &TimelinePanel::renderThumbnails);
+    connect(thumbs_, &AsyncRenderer::rendered, this,
+            [this](int i, const QImage& image) { timeline_->setThumbnail(i, image); });
+    connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
+        progress_->setRange(0, total);
+        progress_->setValue(done);
+    });
+    auto idle = [this] {
+        generate_->setEnabled(true);
+        cancel_->setEnabled(false);
+    };
+    connect(runner_, &TweenRunner::finished, this,
+            [this, idle](std::shared_ptr<const std::vector<timeline::Frame>> frames) {
+                idle();
+                timeline_->setFrames(*frames);
+            });
+    connect(runner_, &TweenRunner::cancelled, this, idle);
+    connect(runner_, &TweenRunner::failed, this, [this, idle](const QString& message) {
+        idle();
+        emit studio_->error(message);
+    });
+    connect(timeline_, &TimelineModel::durationsChanged, this, &TimelinePanel::updateRuler);
+    connect(timeline_, &TimelineModel::framesChanged, this, [this] {
+        const int n = int(timeline_->frames().size());
+        scrub_->setEnabled(n > 0);
+        scrub_->setRange(0, std::max(0, n - 1));
+        scrub_->setValue(0);
+        updateRuler();
+        showFrame(0);
+    });
+    connect(scrub_, &QSlider::valueChanged, this, &TimelinePanel::showFrame);
+    connect(play_, &QPushButton::clicked, this, [this] {
+        if (timer_->isActive()) {
+            timer_->stop();
+            play_->setText(tr("Play"));
+        } else if (!timeline_->frames().empty()) {
+            play_->setText(tr("Stop"));
+            timer_->start(0);
+        }
+    });
+    timer_->setSingleShot(true);
+    // Each frame stays for its own display duration (holds, fisheye), then the next one shows.
+    connect(timer_, &QTimer::timeout, this, [this] {
+        const int n = int(timeline_->frames().size());
+        if (n == 0) return;
+        const int next = (scrub_->value() + 1) % n;
+        scrub_->setValue(next);
+        const auto durations = timeline_->displayDurations();
+        timer_->start(int(1000 * durations[next]));
+    });
+}
+
+TimelinePanel::~TimelinePanel() {
+    timer_->stop();
+    while (merging_) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+bool TimelinePanel::mergeSelected() {
+    std::vector<int> rows;
+    for (const QModelIndex& index : keys_->selectionModel()->selectedRows())
+        rows.push_back(index.row());
+    std::sort(rows.begin(), rows.end());
+    const bool run = rows.size() >= 2 && rows.back() - rows.front() + 1 == int(rows.size());
+    if (merging_ || !run || !studio_->volume()) {
+        if (!merging_) emit studio_->error(tr("Select two or more successive keyframes to merge"));
+        return false;
+    }
+    timeline::Animation animation;
+    try {
+        animation = timeline_->toAnimation(*studio_);
+    } catch (const std::exception& e) {
+        emit studio_->error(QString::fromStdString(e.what()));
+        return false;
+    }
+    const timeline::LodMerge merge{rows, std::vector<double>(rows.size(), 1.0)};
+    OptimizerSettings optimizer;
+    optimizer.maxGenerations = studio_->editSettings().generations;
+    optimizer.population = studio_->editSettings().population;
+    merging_ = true;
+    QPointer<TimelinePanel> self(this);
+    (void)QtConcurrent::run([self, volume = studio_->volume(), animation, merge, optimizer] {
+        lowerThreadPriority();
+        std::optional<timeline::Keyframe> merged;
+        QString error;
+        try {
+            merged = timeline::fuseKeyframes(*volume, animation, merge, optimizer);
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(self, [self, animation, merge, merged, error]() mutable {
+            if (!self) return;
+            self->merging_ = false;
+            if (!merged) return emit self->studio_->error(error);
+            QStringList labels;
+            for (int k : merge.merge)
+                labels << QString::fromStdString(animation.keyframes[k].label);
+            merged->label = labels.join('+').toStdString();
+            timeline::replaceRun(animation, merge.merge.front(), merge.merge.back(), *merged);
+            self->timeline_->setFromAnimation(animation);
+        });
+    });
+    return true;
+}
+
+void TimelinePanel::addTargetAsKeyframe() {
+    if (!studio_->targetTf()) {
+        emit studio_->error(tr("No target TF yet: open a volume and add a source first"));
+        return;
+    }
+    timeline_->addKeyframe(*studio_->targetTf(),
+                           tr("key %1").arg(timeline_->keyframes().size() + 1));
+}
+
+void TimelinePanel::generate() {
+    if (runner_->running()) return;
+    try {
+        if (!studio_->volume()) throw InputError("no volume is open");
+        timeline::Animation animation = timeline_->toAnimation(*studio_);
+        timeline::SequenceOptions options;
+        options.tween.optimizer.maxGenerations = studio_->editSettings().generations;
+        options.tween.optimizer.population = studio_->editSettings().population;
+        progress_->setRange(0, int(animation.segments.size()));
+        progress_->setValue(0);
+        if (runner_->start(studio_->volume(), std::move(animation), options)) {
+            generate_->setEnabled(false);
+            cancel_->setEnabled(true);
+        }
+    } catch (const std::exception& e) {
+        emit studio_->error(QString::fromStdString(e.what()));
+    }
+}
+
+void TimelinePanel::showFrame(int index) {
+    const auto& images = timeline_->frameImages();
+    if (index < 0 || index >= int(images.size())) {
+        preview_->setImage({});
+        frameLabel_->clear();
+        return;
+    }
+    preview_->setImage(images[index]);
+    ruler_->setCurrent(index);
+    const timeline::Frame& f = timeline_->frames()[index];
+    frameLabel_->setText(tr("frame %1 / %2 (segment %3, %4)")
+                             .arg(index + 1)
+                             .arg(images.size())
+                             .arg(f.segment + 1)
+                             .arg(f.keyframe ? tr("keyframe") : tr("tween")));
+}
+
+void TimelinePanel::updateRuler() {
+    std::vector<bool> keys;
+    for (const timeline::Frame& f : timeline_->frames()) keys.push_back(f.keyframe);
+    ruler_->setFrames(timeline_->displayDurations(), std::move(keys));
+}
+
+void TimelinePanel::rebuildKeyframes() {
+    const int current = keys_->currentRow();
+    keys_->clear();
+    for (std::size_t i = 0; i < timeline_->keyframes().size(); ++i) {
+        QPixmap pixmap(96, 96);
+        const QImage& thumb = timeline_->thumbnails()[i];
+        if (thumb.isNull())
+            pixmap.fill(QColor(40, 40, 46));
+        else
+            pixmap = QPixmap::fromImage(thumb);
+        keys_->addItem(new QListWidgetItem(
+            QIcon(pixmap), QString::fromStdString(timeline_->keyframes()[i].label)));
+    }
+    keys_->setCurrentRow(std::min(current, keys_->count() - 1));
+}
+
+void TimelinePanel::rebuildSegments() {
+    const auto& segments = timeline_->segments();
+    table_->setRowCount(int(segments.size()));
+    for (int i = 0; i < int(segments.size()); ++i) {
+        table_->setItem(i, 0, new QTableWidgetItem(tr("%1 → %2").arg(i + 1).arg(i + 2)));
+        auto* method = new QComboBox(table_);
+        method->addItems({tr("linear"), tr("similarity")});
+        method->setCurrentIndex(segments[i].method == timeline::TweenMethod::Linear ? 0 : 1);
+        auto* frames = new QSpinBox(table_);
+        frames->setRange(1, 500);
+        frames->setValue(segments[i].frames);
+        auto apply = [this, i, method, frames] {
+            timeline::Segment s = timeline_->segments()[i];
+            s.method = method->currentIndex() == 0 ? timeline::TweenMethod::Linear
+                                                   : timeline::TweenMethod::Similarity;
+            s.frames = frames->value();
+            timeline_->setSegment(i, s);
+        };
+        connect(method, &QComboBox::currentIndexChanged, this, apply);
+        connect(frames, &QSpinBox::valueChanged, this, apply);
+        table_->setCellWidget(i, 1, method);
+        table_->setCellWidget(i, 2, frames);
+    }
+}
+
+void TimelinePanel::renderThumbnails() {
+    if (!studio_->volume()) return;
+    for (int i = 0; i < int(timeline_->keyframes().size()); ++i) {
+        const auto& key = timeline_->keyframes()[i];
+        thumbs_->request(i,
+                         {studio_->volume(), key.tf, key.camera.value_or(studio_->camera()), 96});
+    }
+}
+
+}  // namespace tfs::gui

@@ -1,0 +1,78 @@
+#pragma once
+// The timeline editor: keyframe thumbnails, per-segment method and frame count, tween
+// generation with progress and cancel, and a preview to scrub or play at the display durations.
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "tfs/timeline/tween.h"
+
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace tfs::gui {
+
+class AsyncRenderer;
+class DurationRuler;
+class StudioModel;
+class TimelineModel;
+class TweenRunner;
+class ViewportWidget;
+
+class TimelinePanel : public QWidget {
+    Q_OBJECT
+  public:
+    TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidget* parent = nullptr);
+    ~TimelinePanel() override;
+
+    [[nodiscard]] TweenRunner* runner() const { return runner_; }
+    [[nodiscard]] QSlider* scrubber() const { return scrub_; }
+    [[nodiscard]] QPushButton* generateButton() const { return generate_; }
+    [[nodiscard]] QListWidget* keyframeStrip() const { return keys_; }
+    [[nodiscard]] QTableWidget* segmentTable() const { return table_; }
+    [[nodiscard]] AsyncRenderer* thumbnailRenderer() const { return thumbs_; }
+
+  public slots:
+    void addTargetAsKeyframe();
+    void generate();
+    void showFrame(int index);
+    /// LOD: fuses the selected successive keyframes (equal votes) into one, in the background.
+    /// Returns false (with a message) when the selection is not a run of two or more.
+    bool mergeSelected();
+    [[nodiscard]] bool merging() const { return merging_; }
+
+  private:
+    void rebuildKeyframes();
+    void rebuildSegments();
+    void renderThumbnails();
+    void updateRuler();
+
+    StudioModel* studio_;
+    TimelineModel* timeline_;
+    TweenRunner* runner_;
+    AsyncRenderer* thumbs_;
+    QListWidget* keys_;
+    QTableWidget* table_;
+    QPushButton* generate_;
+    QPushButton* cancel_;
+    QPushButton* play_;
+    QProgressBar* progress_;
+    QSlider* scrub_;
+    QLabel* frameLabel_;
+    ViewportWidget* preview_;
+    DurationRuler* ruler_;
+    QSpinBox* frameSize_;
+    QDoubleSpinBox* distortion_;
+    QDoubleSpinBox* hold_;
+    QTimer* timer_;
+    bool merging_ = false;
+};
+
+}  // namespace tfs::gui

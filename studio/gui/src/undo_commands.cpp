@@ -1,0 +1,32 @@
+#include "undo_commands.h"
+
+#include "studio_model.h"
+
+namespace tfs::gui {
+
+SetTargetTfCommand::SetTargetTfCommand(StudioModel* model, std::optional<TransferFunction> before,
+                                       TransferFunction after, const QString& text)
+    : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
+
+void SetTargetTfCommand::undo() {
+    // Before the first edit there is no target: the first source stands in, as on opening.
+    if (before_)
+        model_->setTargetTf(*before_);
+    else if (!model_->sources().empty())
+        model_->setTargetTf(model_->sources().front().tf);
+}
+
+void SetTargetTfCommand::redo() { model_->setTargetTf(after_); }
+
+SetSourceTfCommand::SetSourceTfCommand(StudioModel* model, int index, TransferFunction before,
+                                       TransferFunction after, const QString& text)
+    : QUndoCommand(text),
+      model_(model),
+      index_(index),
+      before_(std::move(before)),
+      after_(std::move(after)) {}
+
+void SetSourceTfCommand::undo() { model_->setSourceTf(index_, before_); }
+void SetSourceTfCommand::redo() { model_->setSourceTf(index_, after_); }
+
+}  // namespace tfs::gui

@@ -1,0 +1,38 @@
+#pragma once
+// Undoable changes of the document: the target TF (edits, TF editor, history) and a source TF.
+#include <QUndoCommand>
+#include <optional>
+
+#include "tfs/tf/transfer_function.h"
+
+namespace tfs::gui {
+
+class StudioModel;
+
+class SetTargetTfCommand : public QUndoCommand {
+  public:
+    SetTargetTfCommand(StudioModel* model, std::optional<TransferFunction> before,
+                       TransferFunction after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    StudioModel* model_;
+    std::optional<TransferFunction> before_;
+    TransferFunction after_;
+};
+
+class SetSourceTfCommand : public QUndoCommand {
+  public:
+    SetSourceTfCommand(StudioModel* model, int index, TransferFunction before,
+                       TransferFunction after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    StudioModel* model_;
+    int index_;
+    TransferFunction before_, after_;
+};
+
+}  // namespace tfs::gui

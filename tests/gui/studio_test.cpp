@@ -1,0 +1,414 @@
+// The studio driven as a user would: open the sample CT head, select on a source with the
+// mouse, run a fuse and see the target change, undo and redo it, edit the TF curve, survive a
+// corrupt volume and project, and tween two keyframes.
+#include <QComboBox>
+#include <QFile>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "edit_runner.h"
+#ifdef TFS_STUDIO_HAVE_EXPORT
+#include "export_dialog.h"
+#endif
+#include "edit_workspace.h"
+#include "main_window.h"
+#include "message_bar.h"
+#include "render_controller.h"
+#include "screenshot_tour.h"
+#include "selection_canvas.h"
+#include "source_slot_widget.h"
+#include "studio_model.h"
+#include "tf_curve_editor.h"
+#include "tf_panel.h"
+#include "tf_widget_editor.h"
+#include "tfs/tf/tf_io.h"
+#include "timeline_model.h"
+#include "timeline_panel.h"
+#include "tween_runner.h"
+#include "viewport_widget.h"
+
+using namespace tfs;
+using namespace tfs::gui;
+
+namespace {
+
+QString sourceDir() {
+    const QByteArray env = qgetenv("TFS_SOURCE_DIR");
+    return env.isEmpty() ? QString(TFS_DEFAULT_SOURCE_DIR) : QString::fromLocal8Bit(env);
+}
+
+std::string text(const std::optional<TransferFunction>& tf) {
+    return tf ? serializeTransferFunction(*tf) : std::string();
+}
+
+bool rendersIdle(MainWindow& w) {
+    return waitUntil([&] { return !w.renders()->renderer()->busy(); }, 60000);
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void opensTheSampleVolume();
+    void corruptVolumeKeepsTheCurrentOne();
+    void rectangleFuseChangesTheTargetAndUndoRevertsIt();
+    void cancelLeavesTheTargetAlone();
+    void scissorsAndLazySnappingSelect();
+    void dragOrbitsAtReducedResolution();
+    void curveDragIsOneUndoStep();
+    void widgetDragIsOneUndoStep();
+    void tweensTwoKeyframes();
+    void exportsAShortVideo();
+    void projectRoundTripAndCorruptProject();
+    void mergesKeyframesForLod();
+    void cleanupTestCase();
+
+  private:
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir scratch_;
+};
+
+void StudioTest::initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("tfstudio-tests");
+    QCoreApplication::setApplicationName("tfstudio-tests");
+    QSettings().clear();
+    QVERIFY(scratch_.isValid());
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1200, 800);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void StudioTest::opensTheSampleVolume() {
+    StudioModel* model = window_->model();
+    const QString path = sourceDir() + "/samples/data/ct-head.nhdr";
+    window_->openVolume(path);
+    QVERIFY(model->loading());  // off the GUI thread: openVolume returned at once
+    QVERIFY(waitUntil([&] { return !model->loading(); }, 60000));
+    QVERIFY2(model->volume(), qPrintable(window_->messageBar()->text()));
+    QCOMPARE(model->volume()->volume().dims[0], 256);
+    QCOMPARE(model->volumePath(), path);
+    QVERIFY(QSettings().value("recentFiles").toStringList().contains(path));
+}
+
+void StudioTest::corruptVolumeKeepsTheCurrentOne() {
+    StudioModel* model = window_->model();
+    const auto before = model->volume();
+    QFile header(scratch_.filePath("broken.nhdr"));
+    QVERIFY(header.open(QIODevice::WriteOnly));
+    header.write(
+        "NRRD0004\ntype: int16\ndimension: 3\nsizes: 64 64 64\nendian: little\n"
+        "encoding: raw\ndata file: broken.raw\n");
+    header.close();
+    QFile raw(scratch_.filePath("broken.raw"));
+    QVERIFY(raw.open(QIODevice::WriteOnly));
+    raw.write(QByteArray(1000, '\x01'));  // far fewer bytes than 64^3 int16 voxels
+    raw.close();
+    window_->openVolume(header.fileName());
+    QVERIFY(waitUntil([&] { return !model->loading(); }, 30000));
+    QVERIFY(window_->messageBar()->isVisible());
+    QCOMPARE(window_->messageBar()->kind(), MessageBar::Kind::Error);
+    QVERIFY2(window_->messageBar()->text().contains("broken"),
+             qPrintable(window_->messageBar()->text()));
+    QCOMPARE(model->volume(), before);
+    QCOMPARE(model->volumePath(), sourceDir() + "/samples/data/ct-head.nhdr");
+}
+
+void StudioTest::rectangleFuseChangesTheTargetAndUndoRevertsIt() {
+    StudioModel* model = window_->model();
+    window_->messageBar()->hide();  // the previous test's error
+    model->setEditSize(96);
+    model->editSettings().generations = 4;
+    model->editSettings().population = 12;
+    QVERIFY(model->addSourceFromFile(sourceDir() + "/samples/tf/ct-skin.json"));
+    QVERIFY(model->addSourceFromFile(sourceDir() + "/samples/tf/ct-bone.json"));
+    QVERIFY(
+        waitUntil([&] { return model->sources()[1].image && model->sources()[0].image; }, 60000));
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(model->sources()[1].image->width, 96);
+    const QImage targetBefore = window_->renders()->viewportImage();
+    QVERIFY(!targetBefore.isNull());
+    const std::string tfBefore = text(model->targetTf());
+
+    // Drag a rectangle over the upper skull on the bone source.
+    SelectionCanvas* canvas = window_->editWorkspace()->slotWidget(1)->canvas();
+    const QRect r = canvas->imageRect();
+    const QPoint from = r.topLeft() + QPoint(r.width() / 4, r.height() / 5);
+    const QPoint to = r.topLeft() + QPoint(3 * r.width() / 4, r.height() / 2);
+    QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas, (from + to) / 2);
+    QTest::mouseMove(canvas, to);
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, to);
+    QVERIFY(model->sources()[1].mask.has_value());
+    const std::size_t selected = model->sources()[1].mask->count();
+    const QPoint a = canvas->toImage(from), b = canvas->toImage(to);
+    // The drag covers both end pixels.
+    QCOMPARE(long(selected), long((b.x() - a.x() + 1) * (b.y() - a.y() + 1)));
+
+    QTest::mouseClick(window_->editWorkspace()->runButton(), Qt::LeftButton);
+    QVERIFY(window_->editWorkspace()->runner()->running());
+    QVERIFY(waitUntil([&] { return !window_->editWorkspace()->runner()->running(); }, 60000));
+    QVERIFY2(window_->messageBar()->kind() != MessageBar::Kind::Error ||
+                 !window_->messageBar()->isVisible(),
+             qPrintable(window_->messageBar()->text()));
+    QCOMPARE(window_->editWorkspace()->progressBar()->value(),
+             window_->editWorkspace()->progressBar()->maximum());
+    const std::string tfAfter = text(model->targetTf());
+    QVERIFY(tfAfter != tfBefore);
+    QVERIFY(rendersIdle(*window_));
+    QVERIFY(window_->renders()->viewportImage() != targetBefore);
+    QCOMPARE(model->history().back().label, QString("Edit (fuse)"));
+
+    model->undoStack()->undo();
+    QCOMPARE(text(model->targetTf()), tfBefore);
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(window_->renders()->viewportImage(), targetBefore);
+    model->undoStack()->redo();
+    QCOMPARE(text(model->targetTf()), tfAfter);
+}
+
+void StudioTest::cancelLeavesTheTargetAlone() {
+    StudioModel* model = window_->model();
+    model->editSettings().generations = 500;
+    model->editSettings().population = 12;
+    const std::string before = text(model->targetTf());
+    const int undoCount = model->undoStack()->count();
+    EditWorkspace* ws = window_->editWorkspace();
+    QSignalSpy cancelled(ws->runner(), &EditRunner::cancelled);
+    ws->runEdit();
+    QVERIFY(ws->runner()->running());
+    QVERIFY(ws->cancelButton()->isEnabled());
+    QTest::mouseClick(ws->cancelButton(), Qt::LeftButton);
+    QVERIFY(waitUntil([&] { return !ws->runner()->running(); }, 60000));
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(text(model->targetTf()), before);
+    QCOMPARE(model->undoStack()->count(), undoCount);
+    model->editSettings().generations = 4;
+}
+
+void StudioTest::scissorsAndLazySnappingSelect() {
+    StudioModel* model = window_->model();
+    SourceSlotWidget* slot = window_->editWorkspace()->slotWidget(0);
+    SelectionCanvas* canvas = slot->canvas();
+    const QRect r = canvas->imageRect();
+    auto at = [&](double fx, double fy) {
+        return r.topLeft() + QPoint(int(fx * r.width()), int(fy * r.height()));
+    };
+    model->setSourceMask(0, std::nullopt);
+    slot->findChildren<QComboBox*>()[0]->setCurrentIndex(2);  // scissors
+    QCOMPARE(canvas->tool(), SelectionCanvas::Tool::Scissors);
+    for (const QPoint& p : {at(0.3, 0.3), at(0.7, 0.3), at(0.7, 0.7), at(0.3, 0.7)}) {
+        QTest::mouseMove(canvas, p);
+        QTest::mouseClick(canvas, Qt::LeftButton, {}, p);
+    }
+    QTest::mouseDClick(canvas, Qt::LeftButton, {}, at(0.3, 0.7));
+    QVERIFY(model->sources()[0].mask.has_value());
+    const double share = double(model->sources()[0].mask->count()) / (96.0 * 96.0);
+    QVERIFY2(share > 0.02 && share < 0.6, qPrintable(QString::number(share)));
+
+    model->setSourceMask(0, std::nullopt);
+    slot->findChildren<QComboBox*>()[0]->setCurrentIndex(1);  // lazy snapping
+    QTest::mousePress(canvas, Qt::LeftButton, {}, at(0.45, 0.5));
+    QTest::mouseMove(canvas, at(0.55, 0.5));
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, at(0.55, 0.5));
+    QVERIFY(!model->sources()[0].mask);  // a foreground stroke alone selects nothing yet
+    QTest::mousePress(canvas, Qt::RightButton, {}, at(0.05, 0.05));
+    QTest::mouseMove(canvas, at(0.95, 0.05));
+    QTest::mouseRelease(canvas, Qt::RightButton, {}, at(0.95, 0.05));
+    QVERIFY(model->sources()[0].mask.has_value());
+    const std::size_t snapped = model->sources()[0].mask->count();
+    QVERIFY(snapped > 0 && snapped < 96u * 96u);
+    slot->findChildren<QComboBox*>()[0]->setCurrentIndex(0);
+}
+
+void StudioTest::dragOrbitsAtReducedResolution() {
+    StudioModel* model = window_->model();
+    ViewportWidget* viewport = window_->editWorkspace()->viewport();
+    const double azimuth = model->camera().azimuth;
+    const QPoint c = viewport->rect().center();
+    QTest::mousePress(viewport, Qt::LeftButton, {}, c);
+    QTest::mouseMove(viewport, c + QPoint(40, 0));
+    QVERIFY(std::abs(model->camera().azimuth - azimuth) > 1.0);
+    QCOMPARE(window_->renders()->lastViewportSize(), 128);
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, c + QPoint(40, 0));
+    QCOMPARE(window_->renders()->lastViewportSize(), 384);
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(window_->renders()->viewportImage().width(), 384);
+    // Back to the view the masks were drawn in.
+    Camera back = model->camera();
+    back.azimuth = azimuth;
+    window_->renders()->setCamera(back, false);
+    QVERIFY(rendersIdle(*window_));
+}
+
+void StudioTest::curveDragIsOneUndoStep() {
+    StudioModel* model = window_->model();
+    window_->tabs()->setCurrentWidget(window_->tfPanel());
+    TfCurveEditor* editor = window_->tfPanel()->editor();
+    QVERIFY(editor->isEnabled());
+    QVERIFY(!editor->tf().opacity.empty());
+    const std::string before = text(model->targetTf());
+    const int undoCount = model->undoStack()->count();
+    const std::size_t last = editor->tf().opacity.size() - 1;
+    const double alphaBefore = editor->tf().opacity[last].alpha;
+    const QPoint start = editor->opacityPos(last).toPoint();
+    const QPoint end(start.x(),
+                     int(editor->curveArea().bottom() - 0.25 * editor->curveArea().height()));
+    QTest::mousePress(editor, Qt::LeftButton, {}, start);
+    QTest::mouseMove(editor, (start + end) / 2);
+    QTest::mouseMove(editor, end);
+    QTest::mouseRelease(editor, Qt::LeftButton, {}, end);
+    QCOMPARE(model->undoStack()->count(), undoCount + 1);
+    const auto& tf = std::get<TransferFunction1D>(*model->targetTf());
+    QVERIFY(std::abs(tf.opacity[last].alpha - 0.25) < 0.02);
+    QVERIFY(std::abs(alphaBefore - 0.25) > 0.05);
+    model->undoStack()->undo();
+    QCOMPARE(text(model->targetTf()), before);
+    QCOMPARE(editor->tf().opacity[last].alpha, alphaBefore);
+    window_->tabs()->setCurrentIndex(0);
+}
+
+void StudioTest::widgetDragIsOneUndoStep() {
+    StudioModel* model = window_->model();
+    window_->tabs()->setCurrentWidget(window_->tfPanel());
+    const std::optional<TransferFunction> before = model->targetTf();
+    TransferFunction2D two;
+    TriangleWidget w;
+    w.value = 400;  // bone, in HU
+    w.width = 600;
+    w.height = 0.5 * model->volume()->gradientMax();
+    two.widgets.push_back(w);
+    model->changeTargetTf(two, "2D test TF");
+    TfWidgetEditor* editor = window_->tfPanel()->widgetEditor();
+    QVERIFY(editor->isVisible());
+    QCOMPARE(editor->tf().widgets.size(), std::size_t(1));
+    const int undoCount = model->undoStack()->count();
+    const QPoint apex = editor->apexPos(0).toPoint();
+    const QPoint moved = apex - QPoint(editor->plotArea().width() / 10, 0);
+    QTest::mousePress(editor, Qt::LeftButton, {}, apex);
+    QTest::mouseMove(editor, moved);
+    QTest::mouseRelease(editor, Qt::LeftButton, {}, moved);
+    QCOMPARE(model->undoStack()->count(), undoCount + 1);
+    const double span = model->volume()->valueMax() - model->volume()->valueMin();
+    const double value = std::get<TransferFunction2D>(*model->targetTf()).widgets[0].value;
+    QVERIFY2(std::abs(value - (400 - span / 10)) < span / 100, qPrintable(QString::number(value)));
+    model->undoStack()->undo();
+    QCOMPARE(std::get<TransferFunction2D>(*model->targetTf()).widgets[0].value, 400.0);
+    model->undoStack()->undo();  // back to the 1D target
+    QCOMPARE(text(model->targetTf()), text(before));
+    window_->tabs()->setCurrentIndex(0);
+}
+
+void StudioTest::tweensTwoKeyframes() {
+    StudioModel* model = window_->model();
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    window_->tabs()->setCurrentWidget(panel);
+    timeline->frameSize = 64;
+    model->setTargetTf(model->sources()[0].tf);
+    panel->addTargetAsKeyframe();
+    model->setTargetTf(model->sources()[1].tf);
+    panel->addTargetAsKeyframe();
+    QCOMPARE(int(timeline->keyframes().size()), 2);
+    QCOMPARE(int(timeline->segments().size()), 1);
+    timeline::Segment s = timeline->segments()[0];
+    s.method = timeline::TweenMethod::Linear;
+    s.frames = 4;
+    timeline->setSegment(0, s);
+    QTest::mouseClick(panel->generateButton(), Qt::LeftButton);
+    QVERIFY(panel->runner()->running());
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    // Steps 0..N: the two keyframes and N - 1 = 3 in-betweens.
+    QCOMPARE(int(timeline->frames().size()), 5);
+    QVERIFY(timeline->frames().front().keyframe);
+    QVERIFY(timeline->frames().back().keyframe);
+    for (int i = 1; i < 4; ++i) {
+        QVERIFY(!timeline->frames()[i].keyframe);
+        QVERIFY(std::abs(timeline->frames()[i].alpha - i / 4.0) < 1e-9);
+    }
+    const auto& images = timeline->frameImages();
+    QCOMPARE(images[2].width(), 64);
+    QVERIFY(images[2] != images[0]);
+    QVERIFY(images[2] != images[4]);
+    panel->scrubber()->setValue(2);
+    QCOMPARE(panel->scrubber()->maximum(), 4);
+    QVERIFY(waitUntil([&] { return !panel->thumbnailRenderer()->busy(); }, 30000));
+    QVERIFY(!timeline->thumbnails()[1].isNull());
+}
+
+void StudioTest::projectRoundTripAndCorruptProject() {
+    const QString path = scratch_.filePath("project.json");
+    QVERIFY2(window_->saveProject(path), qPrintable(window_->messageBar()->text()));
+    QFile bad(scratch_.filePath("bad-project.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"version\": 1, \"keyframes\": [");
+    bad.close();
+    QVERIFY(!window_->openProject(bad.fileName()));
+    QCOMPARE(window_->messageBar()->kind(), MessageBar::Kind::Error);
+    QCOMPARE(int(window_->timeline()->keyframes().size()), 2);
+    QCOMPARE(int(window_->timeline()->frames().size()), 5);
+
+    QVERIFY(window_->autosave());
+    QVERIFY(QFile::exists(window_->recoveryPath()));
+    window_->timeline()->removeKeyframe(1);
+    QVERIFY(window_->openProject(path));
+    QCOMPARE(int(window_->timeline()->keyframes().size()), 2);
+    QCOMPARE(window_->timeline()->segments()[0].frames, 4);
+    QVERIFY(!window_->model()->loading());  // same volume: not re-read
+}
+
+void StudioTest::exportsAShortVideo() {
+#ifndef TFS_STUDIO_HAVE_EXPORT
+    QSKIP("built without the export library");
+#else
+    ExportDialog* dialog = window_->exportDialog();
+    QVERIFY(dialog);
+    const QString out = scratch_.filePath("tween.mp4");
+    dialog->setOutputPath(out);
+    dialog->setCodec("h264");
+    dialog->setSize(64);
+    QVERIFY2(dialog->startExport(), qPrintable(dialog->lastError()));
+    QVERIFY(waitUntil([&] { return !dialog->running(); }, 60000));
+    QVERIFY2(dialog->lastError().isEmpty(), qPrintable(dialog->lastError()));
+    QVERIFY(QFileInfo(out).size() > 0);
+    QCOMPARE(dialog->progressBar()->value(), dialog->progressBar()->maximum());
+    // Nothing but the video (and the project files of the other tests) in the folder.
+    const QStringList left = QDir(scratch_.path()).entryList(QDir::Files);
+    for (const QString& name : left) QVERIFY2(!name.contains("tmp"), qPrintable(name));
+#endif
+}
+
+void StudioTest::mergesKeyframesForLod() {
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    window_->model()->setTargetTf(window_->model()->sources()[0].tf);
+    panel->addTargetAsKeyframe();
+    QCOMPARE(int(timeline->keyframes().size()), 3);
+    QVERIFY(!panel->mergeSelected());  // nothing selected yet
+    panel->keyframeStrip()->clearSelection();
+    panel->keyframeStrip()->item(1)->setSelected(true);
+    panel->keyframeStrip()->item(2)->setSelected(true);
+    QVERIFY(panel->mergeSelected());
+    QVERIFY(waitUntil([&] { return !panel->merging(); }, 60000));
+    QCOMPARE(int(timeline->keyframes().size()), 2);
+    QCOMPARE(int(timeline->segments().size()), 1);
+    QVERIFY(QString::fromStdString(timeline->keyframes()[1].label).contains('+'));
+}
+
+void StudioTest::cleanupTestCase() {
+    window_->close();
+    QVERIFY(!QFile::exists(window_->recoveryPath()));
+    window_.reset();
+}
+
+QTEST_MAIN(StudioTest)
+#include "studio_test.moc"
