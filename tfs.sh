@@ -94,9 +94,10 @@ demo() {
     log "tweening skin -> bone -> skull under translucent skin, linearly and by similarity"
     log "  (a genetic search per in-between: ~3 min on 2 cores; cached for the next run)"
     "$cli" compare "$project" -o "$out/compare"
-    log "the focus+context presentation video (512 px, captions, fisheye on the bone)"
-    "$cli" export "$project" -o "$out/presentation.mp4" --size 512 --captions --progress-bar \
-        --cache "$out/compare/.cache"
+    # Even pacing re-times the solved in-betweens to equal image change (renders only).
+    log "the focus+context presentation video (512 px, captions, fisheye on the bone, even pacing)"
+    "$cli" export "$project" -o "$out/presentation.mp4" --size 512 --fps 30 --captions \
+        --progress-bar --pace even --monotone-pacing --cache "$out/compare/.cache"
     log "rendering the sample heads into $out"
     for tf in "$ROOT"/samples/tf/ct-*.json; do
         "$cli" render "$ct" --tf "$tf" --azimuth 180 --elevation 90 --zoom 1.3 --size 512 \

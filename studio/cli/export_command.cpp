@@ -77,8 +77,9 @@ void run(ExportArgs& a) {
 
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
     timeline::Animation& animation = run.animation;
-    if (a.fps) animation.fps = *a.fps;
-    enc.fps = animation.fps;
+    // The project's fps times the animation (an in-between shows for one period of it); --fps
+    // is only the video's frame rate, so a faster rate repeats frames and keeps the timing.
+    enc.fps = a.fps.value_or(animation.fps);
     if (!a.choices.noCache) run.options.tween.cacheDir = cache;
     if (!a.quiet) std::fprintf(stderr, "tweening %zu segments\n", animation.segments.size());
     const timeline::Sequence sequence =
@@ -119,7 +120,8 @@ void addExportCommand(CLI::App& app) {
                     "h264, h265, vp9, prores, gif or png (default: from the extension, else h264)");
     sub->add_option("--crf", a->crf, "Quality for h264/h265/vp9, lower is better (default 18)");
     sub->add_option("--preset", a->preset, "x264/x265 speed preset (default medium)");
-    sub->add_option("--fps", a->fps, "Frames per second (default: the project's)");
+    sub->add_option("--fps", a->fps,
+                    "Video frame rate (default: the project's fps; timing stays the project's)");
     sub->add_option("--size", a->size, "Export size N or WxH (default: the project's)");
     sub->add_flag("--vfr", a->vfr, "Variable frame rate: one encoded frame per frame");
     sub->add_flag("--captions", a->captions, "Burn in each keyframe's label");

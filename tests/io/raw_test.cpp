@@ -1,4 +1,3 @@
-#include <glob.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -70,20 +69,18 @@ TEST(RawErrors, NonFiniteFloats) {
                            RawLayout{kDims, ScalarType::Float32, false, {1, 1, 1}, 0});
 }
 
-// The InVesalius export of a head CT that ships with the project's sample data: int16 LE,
-// 256 x 256 x 108, 0.957 x 0.957 x 1.5 mm.
+// The InVesalius export of a head CT that `./tfs.sh samples` extracts from Debian's
+// invesalius-examples: int16 LE, 256 x 256 x 108, 0.957 x 0.957 x 1.5 mm.
 std::filesystem::path sampleCt() {
-    glob_t found{};
-    std::filesystem::path path;
-    if (glob("/tmp/cran/tmp*/matrix.dat", 0, nullptr, &found) == 0 && found.gl_pathc > 0)
-        path = found.gl_pathv[0];
-    globfree(&found);
-    return path;
+    const auto path = test::sourceDir() / "samples/data/ct-head.raw";
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec) ? path : std::filesystem::path{};
 }
 
 TEST(RealData, InVesaliusCtThroughDetachedNrrdHeader) {
     const auto data = sampleCt();
-    if (data.empty()) GTEST_SKIP() << "sample CT /tmp/cran/tmp*/matrix.dat not present";
+    if (data.empty())
+        GTEST_SKIP() << "samples/data/ct-head.raw not present (./tfs.sh samples makes it)";
     const auto header = test::scratchDir() / "ct.nhdr";
     writeFile(header,
               test::nrrdHeader({"type: int16", "dimension: 3", "sizes: 256 256 108",
