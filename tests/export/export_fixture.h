@@ -7,6 +7,7 @@
 
 #include "phantoms.h"
 #include "test_paths.h"
+#include "test_tfs.h"
 #include "tfs/render/renderer.h"
 #include "tfs/timeline/export.h"
 #include "tfs/timeline/project.h"
@@ -14,12 +15,7 @@
 
 namespace tfs::video::fixture {
 
-inline TransferFunction1D band(double lo, double hi, Rgb rgb) {
-    TransferFunction1D tf;
-    tf.color = {{lo, rgb}, {hi, rgb}};
-    tf.opacity = {{lo, 0.0}, {lo + 50, 0.9}, {hi - 50, 0.9}, {hi, 0.0}};
-    return tf;
-}
+using test::band;
 
 inline timeline::Keyframe key(const TransferFunction1D& tf, const std::string& label,
                               double hold = 0.0) {

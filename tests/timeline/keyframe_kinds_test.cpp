@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "phantoms.h"
+#include "test_tfs.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/sequence_metrics.h"
 #include "tfs/timeline/tween.h"
@@ -12,12 +13,7 @@
 namespace tfs::timeline {
 namespace {
 
-TransferFunction1D band(double lo, double hi, Rgb rgb) {
-    TransferFunction1D tf;
-    tf.color = {{lo, rgb}, {hi, rgb}};
-    tf.opacity = {{lo, 0.0}, {lo + 50, 0.9}, {hi - 50, 0.9}, {hi, 0.0}};
-    return tf;
-}
+using test::band;
 
 TEST(KeyframeCameras, LinearFramesFollowTheOrbitAndShowIt) {
     // The two-material phantom is not symmetric about the vertical axis: turning shows it.

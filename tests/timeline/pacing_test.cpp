@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "phantoms.h"
+#include "test_tfs.h"
 #include "tfs/core/error.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/sequence_metrics.h"
@@ -69,12 +70,7 @@ TEST(TweenPath, InterpolatesBetweenKnots) {
     EXPECT_THROW(parsePace("bogus", "--pace"), InputError);
 }
 
-TransferFunction1D band(double lo, double hi, Rgb rgb) {
-    TransferFunction1D tf;
-    tf.color = {{lo, rgb}, {hi, rgb}};
-    tf.opacity = {{lo, 0.0}, {lo + 50, 0.9}, {hi - 50, 0.9}, {hi, 0.0}};
-    return tf;
-}
+using test::band;
 
 class PacingTest : public ::testing::Test {
   protected:

@@ -6,6 +6,7 @@
 
 #include "phantoms.h"
 #include "test_paths.h"
+#include "test_tfs.h"
 #include "tfs/core/error.h"
 #include "tfs/timeline/lod.h"
 #include "tfs/timeline/sequence_metrics.h"
@@ -13,12 +14,7 @@
 namespace tfs::timeline {
 namespace {
 
-TransferFunction1D band(double lo, double hi, Rgb rgb) {
-    TransferFunction1D tf;
-    tf.color = {{lo, rgb}, {hi, rgb}};
-    tf.opacity = {{lo, 0.0}, {lo + 50, 0.9}, {hi - 50, 0.9}, {hi, 0.0}};
-    return tf;
-}
+using test::band;
 
 Keyframe key(const TransferFunction1D& tf, const std::string& label) {
     Keyframe k;
