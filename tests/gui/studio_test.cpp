@@ -1,7 +1,9 @@
 // The studio driven as a user would: open the sample CT head, select on a source with the
 // mouse, run a fuse and see the target change, undo and redo it, edit the TF curve, survive a
-// corrupt volume and project, and tween two keyframes.
+// corrupt volume and project, tween two keyframes, retime one on the ruler, see the 2D
+// histogram, and merge keyframes with votes.
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QListWidget>
 #include <QProgressBar>
@@ -12,11 +14,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "duration_ruler.h"
 #include "edit_runner.h"
 #ifdef TFS_STUDIO_HAVE_EXPORT
 #include "export_dialog.h"
 #endif
 #include "edit_workspace.h"
+#include "histogram_2d.h"
 #include "main_window.h"
 #include "message_bar.h"
 #include "render_controller.h"
@@ -32,6 +36,7 @@
 #include "timeline_panel.h"
 #include "tween_runner.h"
 #include "viewport_widget.h"
+#include "vote_table.h"
 
 using namespace tfs;
 using namespace tfs::gui;
@@ -51,6 +56,17 @@ bool rendersIdle(MainWindow& w) {
     return waitUntil([&] { return !w.renders()->renderer()->busy(); }, 60000);
 }
 
+/// Mean absolute difference of two same-sized images over their RGB channels.
+double meanDifference(const QImage& a, const QImage& b) {
+    const QImage x = a.convertToFormat(QImage::Format_RGB888);
+    const QImage y = b.convertToFormat(QImage::Format_RGB888).scaled(x.size());
+    double sum = 0;
+    for (int r = 0; r < x.height(); ++r)
+        for (int c = 0; c < 3 * x.width(); ++c)
+            sum += std::abs(int(x.constScanLine(r)[c]) - int(y.constScanLine(r)[c]));
+    return sum / (3.0 * x.width() * x.height());
+}
+
 }  // namespace
 
 class StudioTest : public QObject {
@@ -65,10 +81,13 @@ class StudioTest : public QObject {
     void dragOrbitsAtReducedResolution();
     void curveDragIsOneUndoStep();
     void widgetDragIsOneUndoStep();
+    void widgetEditorShowsTheGradientHistogram();
     void tweensTwoKeyframes();
+    void draggingTheRulerRetimesAKeyframe();
     void exportsAShortVideo();
     void projectRoundTripAndCorruptProject();
     void mergesKeyframesForLod();
+    void mergeVotesChooseTheLook();
     void cleanupTestCase();
 
   private:
@@ -308,6 +327,34 @@ void StudioTest::widgetDragIsOneUndoStep() {
     window_->tabs()->setCurrentIndex(0);
 }
 
+void StudioTest::widgetEditorShowsTheGradientHistogram() {
+    // The counts are the engine's (tests/render/histogram_test.cpp); here: the picture of them.
+    Volume ramp;
+    ramp.dims = {4, 3, 3};
+    ramp.spacing = {2.0, 1.0, 1.0};
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 4; ++i) ramp.data.push_back(2.0f * i);
+    const ValueGradientHistogram h = valueGradientHistogram(PreparedVolume(ramp), 0, 6, 2.0, 3, 4);
+    const QImage image = histogramImage(h);
+    QCOMPARE(image.size(), QSize(3, 4));
+    QVERIFY(qGray(image.pixel(2, 1)) > qGray(image.pixel(0, 1)));  // row 1 = gradient bin 2
+    QVERIFY(qGray(image.pixel(0, 1)) > qGray(image.pixel(0, 0)));  // an empty bin is darkest
+
+    // The CT head's histogram reaches the editor from a worker, once per volume.
+    TfWidgetEditor* editor = window_->tfPanel()->widgetEditor();
+    QVERIFY(waitUntil([&] { return !editor->histogram().isNull(); }, 30000));
+    QCOMPARE(editor->histogram().size(), QSize(256, 128));
+    // Air (the lowest values) at gradient ~0 is the densest corner of a CT.
+    QVERIFY(qGray(editor->histogram().pixel(0, 127)) > 100);
+    // ...and is drawn behind the widgets: the plot's bottom-left corner is no longer background.
+    editor->resize(640, 300);
+    const QImage shot = editor->grab().toImage();
+    const QPoint corner = (editor->plotArea().bottomLeft() + QPointF(3, -3)).toPoint();
+    QVERIFY2(qGray(shot.pixel(corner)) > 60,
+             qPrintable(QString::number(qGray(shot.pixel(corner)))));
+}
+
 void StudioTest::tweensTwoKeyframes() {
     StudioModel* model = window_->model();
     TimelineModel* timeline = window_->timeline();
@@ -343,6 +390,43 @@ void StudioTest::tweensTwoKeyframes() {
     QCOMPARE(panel->scrubber()->maximum(), 4);
     QVERIFY(waitUntil([&] { return !panel->thumbnailRenderer()->busy(); }, 30000));
     QVERIFY(!timeline->thumbnails()[1].isNull());
+}
+
+void StudioTest::draggingTheRulerRetimesAKeyframe() {
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    DurationRuler* ruler = panel->ruler();
+    QCOMPARE(int(ruler->durations().size()), 5);
+    QCOMPARE(timeline->keyframes()[0].hold, 0.0);
+    const int undoCount = window_->model()->undoStack()->index();
+    const double before = ruler->durations()[0];
+    double total = 0;
+    for (double d : ruler->durations()) total += d;
+    const double secondsPerPx = total / (ruler->width() - 4.0);
+    // Grab the right edge of the first keyframe's cell and pull it 40 px to the right.
+    const QRectF cell = ruler->cellRect(0);
+    const QPoint from(int(cell.right()) - 1, int(cell.center().y()));
+    const QPoint to = from + QPoint(40, 0);
+    QTest::mousePress(ruler, Qt::LeftButton, {}, from);
+    QTest::mouseMove(ruler, from + QPoint(20, 0));
+    // Live: the durations redraw while dragging.
+    QVERIFY(ruler->durations()[0] > before);
+    QTest::mouseMove(ruler, to);
+    QTest::mouseRelease(ruler, Qt::LeftButton, {}, to);
+    const double hold = timeline->keyframes()[0].hold;
+    QVERIFY2(std::abs(hold - 40 * secondsPerPx) < 2 * secondsPerPx,
+             qPrintable(QString::number(hold)));
+    QVERIFY(std::abs(ruler->durations()[0] - (before + hold)) < 1e-9);
+    QCOMPARE(window_->model()->undoStack()->index(), undoCount + 1);
+    QCOMPARE(window_->model()->undoStack()->undoText(), QString("Retime keyframe 1"));
+    window_->model()->undoStack()->undo();
+    QCOMPARE(timeline->keyframes()[0].hold, 0.0);
+    QVERIFY(std::abs(ruler->durations()[0] - before) < 1e-9);
+    // A press inside a tween cell only selects that frame.
+    const QRectF tween = ruler->cellRect(2);
+    QTest::mouseClick(ruler, Qt::LeftButton, {}, tween.center().toPoint());
+    QCOMPARE(panel->scrubber()->value(), 2);
+    QCOMPARE(window_->model()->undoStack()->index(), undoCount);
 }
 
 void StudioTest::projectRoundTripAndCorruptProject() {
@@ -402,6 +486,61 @@ void StudioTest::mergesKeyframesForLod() {
     QCOMPARE(int(timeline->keyframes().size()), 2);
     QCOMPARE(int(timeline->segments().size()), 1);
     QVERIFY(QString::fromStdString(timeline->keyframes()[1].label).contains('+'));
+}
+
+void StudioTest::mergeVotesChooseTheLook() {
+    StudioModel* model = window_->model();
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    const int first = int(timeline->keyframes().size());
+    model->setTargetTf(model->sources()[1].tf);  // bone
+    panel->addTargetAsKeyframe();
+    model->setTargetTf(model->sources()[0].tf);  // skin
+    panel->addTargetAsKeyframe();
+    QVERIFY(waitUntil(
+        [&] {
+            return !panel->thumbnailRenderer()->busy() && !timeline->thumbnails()[first].isNull() &&
+                   !timeline->thumbnails()[first + 1].isNull();
+        },
+        30000));
+    const QImage bone = timeline->thumbnails()[first];
+    const QImage skin = timeline->thumbnails()[first + 1];
+    QVERIFY(meanDifference(bone, skin) > 1.0);
+
+    // Select the two new keyframes with the mouse (click, ctrl-click).
+    QListWidget* strip = panel->keyframeStrip();
+    QTest::mouseClick(strip->viewport(), Qt::LeftButton, {},
+                      strip->visualItemRect(strip->item(first)).center());
+    QTest::mouseClick(strip->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                      strip->visualItemRect(strip->item(first + 1)).center());
+    VoteTable* votes = panel->voteTable();
+    QCOMPARE(votes->rowCount(), 2);
+    QCOMPARE(votes->spinBox(0)->value(), 1.0);
+    // Type vote 0 for the skin keyframe.
+    QDoubleSpinBox* skinVote = votes->spinBox(1);
+    skinVote->setFocus();
+    skinVote->selectAll();
+    QTest::keyClicks(skinVote, "0");
+    QTest::keyClick(skinVote, Qt::Key_Enter);
+    QCOMPARE(skinVote->value(), 0.0);
+
+    QVERIFY(panel->mergeSelected());
+    QCOMPARE(panel->lastMerge().merge, (std::vector<int>{first, first + 1}));
+    QCOMPARE(panel->lastMerge().votes, (std::vector<double>{1.0, 0.0}));
+    QVERIFY(waitUntil([&] { return !panel->merging(); }, 60000));
+    QCOMPARE(int(timeline->keyframes().size()), first + 1);
+    QVERIFY(waitUntil(
+        [&] {
+            return !panel->thumbnailRenderer()->busy() && !timeline->thumbnails()[first].isNull();
+        },
+        30000));
+    // Votes 1 / 0: the merged keyframe shows the bone, not the skin.
+    const QImage merged = timeline->thumbnails()[first];
+    const double toBone = meanDifference(merged, bone), toSkin = meanDifference(merged, skin);
+    qInfo("merged thumbnail: %.2f from bone, %.2f from skin", toBone, toSkin);
+    QVERIFY2(toBone < toSkin, qPrintable(QString("%1 vs %2").arg(toBone).arg(toSkin)));
+    // The keyframes changed: the votes start afresh.
+    for (int r = 0; r < votes->rowCount(); ++r) QCOMPARE(votes->spinBox(r)->value(), 1.0);
 }
 
 void StudioTest::cleanupTestCase() {

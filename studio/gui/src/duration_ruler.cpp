@@ -2,21 +2,28 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <cmath>
 #include <numeric>
 
 namespace tfs::gui {
+namespace {
+
+constexpr double kEdgeReach = 4.0;  // px either side of a keyframe cell's right edge
+
+}  // namespace
 
 DurationRuler::DurationRuler(QWidget* parent) : QWidget(parent) {
     setMinimumHeight(30);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    setMouseTracking(true);
     setToolTip(
         tr("Display time of each frame (keyframes in orange; the fisheye widens the "
-           "frames near its focus)"));
+           "frames near its focus). Drag a keyframe's right edge to change its hold."));
 }
 
-void DurationRuler::setFrames(std::vector<double> durations, std::vector<bool> keyframes) {
+void DurationRuler::setFrames(std::vector<double> durations, std::vector<int> keyOf) {
     durations_ = std::move(durations);
-    keyframes_ = std::move(keyframes);
+    keyOf_ = std::move(keyOf);
     update();
 }
 
@@ -33,6 +40,20 @@ std::vector<double> DurationRuler::edges() const {
     return x;
 }
 
+QRectF DurationRuler::cellRect(int frame) const {
+    if (frame < 0 || frame >= int(durations_.size())) return {};
+    const std::vector<double> x = edges();
+    return {x[frame], 4, x[frame + 1] - x[frame], double(height() - 18)};
+}
+
+int DurationRuler::keyEdgeAt(double px) const {
+    const std::vector<double> x = edges();
+    for (std::size_t j = 0; j < durations_.size(); ++j)
+        if (j < keyOf_.size() && keyOf_[j] >= 0 && std::abs(px - x[j + 1]) <= kEdgeReach)
+            return keyOf_[j];
+    return -1;
+}
+
 void DurationRuler::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), QColor(36, 36, 42));
@@ -40,10 +61,12 @@ void DurationRuler::paintEvent(QPaintEvent*) {
     const std::vector<double> x = edges();
     const double total = std::accumulate(durations_.begin(), durations_.end(), 0.0);
     for (std::size_t j = 0; j < durations_.size(); ++j) {
-        const QRectF cell(x[j], 4, x[j + 1] - x[j], height() - 18);
-        const bool key = j < keyframes_.size() && keyframes_[j];
+        const QRectF cell = cellRect(int(j));
+        const bool key = j < keyOf_.size() && keyOf_[j] >= 0;
         p.fillRect(cell.adjusted(0.5, 0, -0.5, 0),
                    key ? QColor(240, 160, 40) : QColor(90, 140, 210));
+        if (key && keyOf_[j] == dragKey_)
+            p.fillRect(QRectF(x[j + 1] - 2, 4, 3, cell.height()), Qt::white);
         if (int(j) == current_) {
             p.setPen(QPen(Qt::white, 2));
             p.drawRect(cell);
@@ -56,12 +79,42 @@ void DurationRuler::paintEvent(QPaintEvent*) {
 }
 
 void DurationRuler::mousePressEvent(QMouseEvent* event) {
+    const double px = event->position().x();
+    if (event->button() == Qt::LeftButton) {
+        dragKey_ = keyEdgeAt(px);
+        if (dragKey_ >= 0) {
+            const double total = std::accumulate(durations_.begin(), durations_.end(), 0.0);
+            pressX_ = px;
+            secondsPerPx_ = total / std::max(1.0, width() - 4.0);
+            emit retimeStarted(dragKey_);
+            update();
+            return;
+        }
+    }
     const std::vector<double> x = edges();
     for (std::size_t j = 0; j + 1 < x.size(); ++j)
-        if (event->position().x() >= x[j] && event->position().x() < x[j + 1]) {
+        if (px >= x[j] && px < x[j + 1]) {
             emit frameClicked(int(j));
             return;
         }
+}
+
+void DurationRuler::mouseMoveEvent(QMouseEvent* event) {
+    const double px = event->position().x();
+    if (dragKey_ < 0) {
+        setCursor(keyEdgeAt(px) >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
+        return;
+    }
+    emit retiming(dragKey_, (px - pressX_) * secondsPerPx_);
+}
+
+void DurationRuler::mouseReleaseEvent(QMouseEvent* event) {
+    if (dragKey_ < 0) return;
+    const int key = dragKey_;
+    emit retiming(key, (event->position().x() - pressX_) * secondsPerPx_);
+    dragKey_ = -1;
+    update();
+    emit retimeFinished(key);
 }
 
 }  // namespace tfs::gui

@@ -80,6 +80,9 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     targetColumn->addLayout(settings);
     targetColumn->addLayout(buttons);
     targetColumn->addWidget(progress_);
+    // The status changes every generation: a label that asked for its text's width would
+    // re-lay out (and repaint) the whole window each time.
+    status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     targetColumn->addWidget(status_);
 
     auto* split = new QSplitter(Qt::Horizontal, this);

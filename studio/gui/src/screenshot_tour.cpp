@@ -26,10 +26,12 @@
 #include "render_controller.h"
 #include "studio_model.h"
 #include "tf_panel.h"
+#include "tf_widget_editor.h"
 #include "tfs/selection/masks.h"
 #include "timeline_model.h"
 #include "timeline_panel.h"
 #include "tween_runner.h"
+#include "vote_table.h"
 
 namespace tfs::gui {
 
@@ -120,6 +122,8 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
         two.widgets.push_back({500, 900, 0.9 * g, 100, {0.95f, 0.9f, 0.8f}, 0.8});
         two.widgets.push_back({-400, 500, 0.6 * g, 0, {0.9f, 0.6f, 0.45f}, 0.3});
         model->changeTargetTf(two, "2D");
+        // The value x gradient histogram behind the widgets comes from a worker too.
+        waitUntil([&] { return !window.tfPanel()->widgetEditor()->histogram().isNull(); }, 30000);
         if (!idle(window) || !save(window, dir, "tf-editor-2d.png")) return false;
         model->undoStack()->undo();
         if (!idle(window)) return fail("the 1D target did not render again");
@@ -141,8 +145,13 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
                  static_cast<long long>(tweenStall->longestMs()));
     tweenStall.reset();
     waitUntil([&] { return !window.timelinePanel()->thumbnailRenderer()->busy(); }, 30000);
-    window.timelinePanel()->keyframeStrip()->setCurrentRow(1);  // the fisheye's focus
-    window.timelinePanel()->findChild<QDoubleSpinBox*>()->setValue(3.0);
+    TimelinePanel* panel = window.timelinePanel();
+    panel->keyframeStrip()->setCurrentRow(1);  // the fisheye's focus
+    panel->distortionBox()->setValue(3.0);
+    // Two keyframes selected for an LOD merge, the second with a lower vote; and a hold.
+    panel->keyframeStrip()->item(2)->setSelected(true);
+    if (QDoubleSpinBox* vote = panel->voteTable()->spinBox(1)) vote->setValue(0.4);
+    timeline->setHold(2, 0.5);
     window.timelinePanel()->scrubber()->setValue(int(timeline->frames().size()) / 3);
     if (!save(window, dir, "timeline.png")) return false;
 

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "histogram_2d.h"
 #include "qt_image.h"
 #include "render_controller.h"
 #include "studio_model.h"
@@ -124,6 +125,17 @@ void TfPanel::loadHistogram() {
     watcher->setFuture(QtConcurrent::run([volume] {
         lowerThreadPriority();
         return describe(volume->volume(), 256);
+    }));
+    // The 2D histogram once per volume, off the GUI thread; a newer volume's wins.
+    auto* image = new QFutureWatcher<QImage>(this);
+    connect(image, &QFutureWatcher<QImage>::finished, this, [this, image, volume] {
+        image->deleteLater();
+        if (model_->volume() == volume) widgets_->setHistogram(image->result());
+    });
+    image->setFuture(QtConcurrent::run([volume] {
+        lowerThreadPriority();
+        return histogramImage(valueGradientHistogram(
+            *volume, volume->valueMin(), volume->valueMax(), volume->gradientMax(), 256, 128));
     }));
 }
 

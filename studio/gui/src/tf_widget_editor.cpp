@@ -30,6 +30,11 @@ void TfWidgetEditor::setRange(double valueMin, double valueMax, double gradientM
     update();
 }
 
+void TfWidgetEditor::setHistogram(const QImage& image) {
+    histogram_ = image;
+    update();
+}
+
 QRectF TfWidgetEditor::plotArea() const { return QRectF(10, 10, width() - 20, height() - 36); }
 
 QPointF TfWidgetEditor::toPx(double value, double gradient) const {
@@ -61,6 +66,10 @@ void TfWidgetEditor::paintEvent(QPaintEvent*) {
     p.fillRect(rect(), palette().window());
     const QRectF a = plotArea();
     p.fillRect(a, QColor(30, 30, 36));
+    if (!histogram_.isNull()) {
+        p.setRenderHint(QPainter::SmoothPixmapTransform);
+        p.drawImage(a, histogram_);
+    }
     for (std::size_t i = 0; i < tf_.widgets.size(); ++i) {
         const TriangleWidget& w = tf_.widgets[i];
         QPolygonF shape;

@@ -26,7 +26,9 @@
 #include "tfs/timeline/lod.h"
 #include "timeline_model.h"
 #include "tween_runner.h"
+#include "undo_commands.h"
 #include "viewport_widget.h"
+#include "vote_table.h"
 #include "worker_priority.h"
 
 namespace tfs::gui {
@@ -50,7 +52,8 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       frameSize_(new QSpinBox(this)),
       distortion_(new QDoubleSpinBox(this)),
       hold_(new QDoubleSpinBox(this)),
-      timer_(new QTimer(this)) {
+      timer_(new QTimer(this)),
+      votes_(new VoteTable(this)) {
     keys_->setViewMode(QListView::IconMode);
     keys_->setFlow(QListView::LeftToRight);
     keys_->setWrapping(false);
@@ -85,7 +88,10 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     auto* runButtons = new QHBoxLayout;
     runButtons->addWidget(generate_);
     runButtons->addWidget(cancel_);
+    votes_->setMaximumHeight(110);
     auto* left = new QVBoxLayout;
+    left->addWidget(new QLabel(tr("<b>LOD votes</b> (selected keyframes)"), this));
+    left->addWidget(votes_);
     left->addWidget(new QLabel(tr("<b>Segments</b>"), this));
     left->addWidget(table_, 1);
     left->addLayout(form);
@@ -133,7 +139,32 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         updateRuler();
     });
     connect(ruler_, &DurationRuler::frameClicked, scrub_, &QSlider::setValue);
+    // Dragging a keyframe's edge on the ruler changes its hold live; the release is one undo step.
+    // The frames may be older than the keyframes (one removed since): a stale key is ignored.
+    auto known = [this](int key) { return key >= 0 && key < int(timeline_->keyframes().size()); };
+    connect(ruler_, &DurationRuler::retimeStarted, this, [this, known](int key) {
+        retimeKey_ = known(key) ? key : -1;
+        if (retimeKey_ >= 0) holdAtPress_ = timeline_->keyframes()[key].hold;
+    });
+    connect(ruler_, &DurationRuler::retiming, this, [this](int key, double added) {
+        if (key != retimeKey_) return;
+        timeline_->setHold(key, holdAtPress_ + added);
+        if (key == keys_->currentRow()) {
+            const QSignalBlocker block(hold_);
+            hold_->setValue(timeline_->keyframes()[key].hold);
+        }
+    });
+    connect(ruler_, &DurationRuler::retimeFinished, this, [this](int key) {
+        if (key != retimeKey_) return;
+        retimeKey_ = -1;
+        const double after = timeline_->keyframes()[key].hold;
+        if (after == holdAtPress_) return;
+        studio_->undoStack()->push(new SetHoldCommand(timeline_, key, holdAtPress_, after,
+                                                      tr("Retime keyframe %1").arg(key + 1)));
+    });
+    connect(keys_, &QListWidget::itemSelectionChanged, this, &TimelinePanel::updateVotes);
     connect(timeline_, &TimelineModel::keyframesChanged, this, [this] {
+        votes_->reset();
         rebuildKeyframes();
         rebuildSegments();
         renderThumbnails();
@@ -213,7 +244,10 @@ bool TimelinePanel::mergeSelected() {
         emit studio_->error(QString::fromStdString(e.what()));
         return false;
     }
-    const timeline::LodMerge merge{rows, std::vector<double>(rows.size(), 1.0)};
+    std::vector<double> votes;
+    for (int k : rows) votes.push_back(votes_->vote(k));
+    const timeline::LodMerge merge{rows, votes};
+    lastMerge_ = merge;
     OptimizerSettings optimizer;
     optimizer.maxGenerations = studio_->editSettings().generations;
     optimizer.population = studio_->editSettings().population;
@@ -289,9 +323,23 @@ void TimelinePanel::showFrame(int index) {
 }
 
 void TimelinePanel::updateRuler() {
-    std::vector<bool> keys;
-    for (const timeline::Frame& f : timeline_->frames()) keys.push_back(f.keyframe);
-    ruler_->setFrames(timeline_->displayDurations(), std::move(keys));
+    // Segment s step 0 shows keyframe s, its last step keyframe s + 1 (as displayDurations()).
+    std::vector<int> keyOf;
+    for (const timeline::Frame& f : timeline_->frames())
+        keyOf.push_back(!f.keyframe ? -1 : f.step == 0 ? f.segment : f.segment + 1);
+    ruler_->setFrames(timeline_->displayDurations(), std::move(keyOf));
+}
+
+void TimelinePanel::updateVotes() {
+    std::vector<int> rows;
+    for (const QModelIndex& index : keys_->selectionModel()->selectedRows())
+        rows.push_back(index.row());
+    std::sort(rows.begin(), rows.end());
+    QStringList labels;
+    for (int k : rows)
+        if (k < int(timeline_->keyframes().size()))
+            labels << QString::fromStdString(timeline_->keyframes()[k].label);
+    votes_->setRows(rows, labels);
 }
 
 void TimelinePanel::rebuildKeyframes() {

@@ -24,6 +24,7 @@ class DurationRuler;
 class StudioModel;
 class TimelineModel;
 class TweenRunner;
+class VoteTable;
 class ViewportWidget;
 
 class TimelinePanel : public QWidget {
@@ -38,12 +39,18 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] QListWidget* keyframeStrip() const { return keys_; }
     [[nodiscard]] QTableWidget* segmentTable() const { return table_; }
     [[nodiscard]] AsyncRenderer* thumbnailRenderer() const { return thumbs_; }
+    [[nodiscard]] VoteTable* voteTable() const { return votes_; }
+    [[nodiscard]] DurationRuler* ruler() const { return ruler_; }
+    [[nodiscard]] QDoubleSpinBox* distortionBox() const { return distortion_; }
+    /// The last merge started (its keyframes and votes).
+    [[nodiscard]] const timeline::LodMerge& lastMerge() const { return lastMerge_; }
 
   public slots:
     void addTargetAsKeyframe();
     void generate();
     void showFrame(int index);
-    /// LOD: fuses the selected successive keyframes (equal votes) into one, in the background.
+    /// LOD: fuses the selected successive keyframes into one with the votes of the vote table,
+    /// in the background.
     /// Returns false (with a message) when the selection is not a run of two or more.
     bool mergeSelected();
     [[nodiscard]] bool merging() const { return merging_; }
@@ -53,6 +60,7 @@ class TimelinePanel : public QWidget {
     void rebuildSegments();
     void renderThumbnails();
     void updateRuler();
+    void updateVotes();
 
     StudioModel* studio_;
     TimelineModel* timeline_;
@@ -72,6 +80,10 @@ class TimelinePanel : public QWidget {
     QDoubleSpinBox* distortion_;
     QDoubleSpinBox* hold_;
     QTimer* timer_;
+    VoteTable* votes_;
+    timeline::LodMerge lastMerge_;
+    double holdAtPress_ = 0;
+    int retimeKey_ = -1;  ///< the keyframe being retimed on the ruler, or -1
     bool merging_ = false;
 };
 

@@ -1,6 +1,7 @@
 #include "undo_commands.h"
 
 #include "studio_model.h"
+#include "timeline_model.h"
 
 namespace tfs::gui {
 
@@ -28,5 +29,16 @@ SetSourceTfCommand::SetSourceTfCommand(StudioModel* model, int index, TransferFu
 
 void SetSourceTfCommand::undo() { model_->setSourceTf(index_, before_); }
 void SetSourceTfCommand::redo() { model_->setSourceTf(index_, after_); }
+
+SetHoldCommand::SetHoldCommand(TimelineModel* timeline, int keyframe, double before, double after,
+                               const QString& text)
+    : QUndoCommand(text),
+      timeline_(timeline),
+      keyframe_(keyframe),
+      before_(before),
+      after_(after) {}
+
+void SetHoldCommand::undo() { timeline_->setHold(keyframe_, before_); }
+void SetHoldCommand::redo() { timeline_->setHold(keyframe_, after_); }
 
 }  // namespace tfs::gui

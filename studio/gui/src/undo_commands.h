@@ -1,5 +1,6 @@
 #pragma once
-// Undoable changes of the document: the target TF (edits, TF editor, history) and a source TF.
+// Undoable changes of the document: the target TF (edits, TF editor, history), a source TF and
+// a keyframe's hold (retiming on the timeline).
 #include <QUndoCommand>
 #include <optional>
 
@@ -8,6 +9,7 @@
 namespace tfs::gui {
 
 class StudioModel;
+class TimelineModel;
 
 class SetTargetTfCommand : public QUndoCommand {
   public:
@@ -33,6 +35,19 @@ class SetSourceTfCommand : public QUndoCommand {
     StudioModel* model_;
     int index_;
     TransferFunction before_, after_;
+};
+
+class SetHoldCommand : public QUndoCommand {
+  public:
+    SetHoldCommand(TimelineModel* timeline, int keyframe, double before, double after,
+                   const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    int keyframe_;
+    double before_, after_;
 };
 
 }  // namespace tfs::gui

@@ -4,7 +4,7 @@
 
 namespace tfs::gui {
 
-/// Lowers the calling thread's scheduling priority (Linux: nice +5; the engine's worker threads
+/// Lowers the calling thread's scheduling priority (Linux: nice +10; the engine's worker threads
 /// that this thread starts inherit it). Idempotent; does nothing where unsupported.
 void lowerThreadPriority();
 
