@@ -7,6 +7,7 @@
 #include "test_paths.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/tf/tf_io.h"
 
 namespace tfs {
 namespace {
@@ -125,6 +126,29 @@ TEST_F(EditTest, SameSeedGivesTheSameResult) {
     const EditResult b = runEdit(volume, r);
     EXPECT_EQ(a.energy, b.energy);
     EXPECT_EQ(a.image.rgb, b.image.rgb);
+}
+
+TEST_F(EditTest, TheBestTfReportedLastIsTheResult) {
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 6;
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 0.7), source("B", kB, 0.3)}});
+    int calls = 0, generations = 0;
+    TransferFunction last;
+    const EditResult res = runEdit(
+        volume, r,
+        [&](const Progress&) {
+            ++generations;
+            return true;
+        },
+        [&](const TransferFunction& tf) {
+            ++calls;
+            last = tf;
+        });
+    EXPECT_EQ(generations, calls);
+    EXPECT_GE(calls, 2);
+    // The last reported TF is the result itself (the final generation holds the best genome),
+    // decoded by the same encoding: the preview shows what the search holds.
+    EXPECT_EQ(serializeTransferFunction(res.tf), serializeTransferFunction(last));
 }
 
 TEST_F(EditTest, ReportsFloorsAndCrossSimilarities) {

@@ -89,6 +89,11 @@ int linearSteps(std::size_t sources, int requested) {
 
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
                    const ProgressCallback& onProgress) {
+    return runEdit(volume, req, onProgress, {});
+}
+
+EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
+                   const ProgressCallback& onProgress, const BestTfCallback& onBestTf) {
     const auto start = Clock::now();
     edit_detail::validateRequest(req);
     const int threads = resolveThreads(req.optimizerSettings.threads);
@@ -241,7 +246,13 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     auto optimizer = makeOptimizer(req.optimizer);
     result.optimizer = optimizer->name();
     const auto searchStart = Clock::now();
-    const Result found = optimizer->minimize(problem, settings, onProgress);
+    ProgressCallback progress = onProgress;
+    if (onBestTf)
+        progress = [&](const Progress& p) {
+            if (!p.best.empty()) onBestTf(encoding->decode(p.best));
+            return onProgress ? onProgress(p) : true;
+        };
+    const Result found = optimizer->minimize(problem, settings, progress);
     result.searchSeconds = since(searchStart);
 
     result.tf = encoding->decode(found.best);

@@ -5,25 +5,12 @@
 #include <QPointer>
 #include <QThread>
 #include <QtConcurrent>
-#include <vector>
 
 #include "qt_image.h"
 #include "tfs/core/error.h"
-#include "tfs/edit/tf_encoding.h"
 #include "worker_priority.h"
 
 namespace tfs::gui {
-namespace {
-
-/// The distinct source TFs in request order: the genome's layout in the engine's editor.
-std::vector<TransferFunction> sourceTfs(const EditRequest& request) {
-    std::vector<TransferFunction> tfs;
-    for (const EditOperation& op : request.operations)
-        for (const EditSource& s : op.sources) tfs.push_back(s.tf);
-    return tfs;
-}
-
-}  // namespace
 
 EditRunner::EditRunner(QObject* parent) : QObject(parent) {}
 
@@ -51,13 +38,6 @@ bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest
     auto cancelFlag = cancel_;
     (void)QtConcurrent::run([self, cancelFlag, volume, request = std::move(request)] {
         lowerThreadPriority();
-        // The preview decodes the best genome with an encoding of the same sources; the engine's
-        // own encoding may have widened its bounds, so the preview is close, the result exact.
-        std::unique_ptr<TfEncoding> encoding;
-        try {
-            encoding = makeEncoding(sourceTfs(request));
-        } catch (const Error&) {
-        }
         QElapsedTimer sincePreview;
         sincePreview.start();
         const int maxGenerations = request.optimizerSettings.maxGenerations;
@@ -67,25 +47,26 @@ bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest
                 if (self)
                     emit self->progress(p.generation, maxGenerations, p.bestEnergy, p.meanEnergy);
             });
-            if (encoding && p.best.size() == encoding->size() && sincePreview.elapsed() > 250) {
-                sincePreview.restart();
-                try {
-                    RenderSettings settings = request.render;
-                    const QImage image = toQImage(
-                        render(*volume, encoding->decode(p.best), request.camera, settings));
-                    QMetaObject::invokeMethod(self, [self, image] {
-                        if (self) emit self->preview(image);
-                    });
-                } catch (const Error&) {
-                }
-            }
             return !cancelFlag->load();
+        };
+        // The engine decodes the best genome with its own encoding: the preview is exact.
+        auto onBestTf = [&](const TransferFunction& tf) {
+            if (sincePreview.elapsed() <= 250) return;
+            sincePreview.restart();
+            try {
+                const QImage image = toQImage(render(*volume, tf, request.camera, request.render));
+                QMetaObject::invokeMethod(self, [self, image] {
+                    if (self) emit self->preview(image);
+                });
+            } catch (const Error&) {
+            }
         };
         std::shared_ptr<const EditResult> result;
         QString error;
         bool wasCancelled = false;
         try {
-            result = std::make_shared<const EditResult>(runEdit(*volume, request, onProgress));
+            result =
+                std::make_shared<const EditResult>(runEdit(*volume, request, onProgress, onBestTf));
         } catch (const Cancelled&) {
             wasCancelled = true;
         } catch (const std::exception& e) {

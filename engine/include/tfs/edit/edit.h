@@ -2,6 +2,7 @@
 // One DVRI edit (paper sections 4-6): fuse, blend and delete operations on source images become
 // one energy; the TF producer searches the TF whose image minimises it, starting from (and never
 // worse than) the best linear combination of the source TFs.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,5 +96,13 @@ struct EditResult {
 /// source with no edges inside its mask), Cancelled when onProgress returns false.
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
                    const ProgressCallback& onProgress = {});
+
+/// Receives the best TF so far once per generation, decoded by the edit's own encoding (whose
+/// bounds the best linear combination may have widened), so a live preview shows exactly what
+/// the search holds. Called on the thread that runs the edit, before onProgress.
+using BestTfCallback = std::function<void(const TransferFunction&)>;
+/// As above, with the best TF reported as the search goes. Throws as above.
+EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
+                   const ProgressCallback& onProgress, const BestTfCallback& onBestTf);
 
 }  // namespace tfs
