@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <utility>
 
 #include "tfs/core/error.h"
 #include "tfs/similarity/metric.h"
@@ -113,10 +114,17 @@ PacingReport paceSegment(const PreparedVolume& volume, const Keyframe& p1, const
             .emplace(u, tfs::render(volume, tfAt(path, u), lerp(path.c1, path.c2, u), render))
             .first->second;
     };
+    // Every refinement pass re-measures the same neighbouring samples: measure each pair once.
+    std::map<std::pair<double, double>, double> changes;
+    auto changeBetween = [&](double a, double b) {
+        auto [it, fresh] = changes.try_emplace({a, b}, 0.0);
+        if (fresh) it->second = meanLabDifference(imageAt(a), imageAt(b));
+        return it->second;
+    };
     auto stepsAlong = [&](const std::vector<double>& ps) {
         std::vector<double> d;
         for (std::size_t i = 0; i + 1 < ps.size(); ++i)
-            d.push_back(meanLabDifference(imageAt(ps[i]), imageAt(ps[i + 1])));
+            d.push_back(changeBetween(ps[i], ps[i + 1]));
         return d;
     };
     // The frames as solved are samples of the path already.
@@ -203,7 +211,7 @@ PacingReport paceSegment(const PreparedVolume& volume, const Keyframe& p1, const
         positions.front() = 0.0;
         positions.back() = 1.0;
         for (std::size_t j = 0; j + 1 < positions.size(); ++j)
-            steps.push_back(meanLabDifference(imageAt(positions[j]), imageAt(positions[j + 1])) *
+            steps.push_back(changeBetween(positions[j], positions[j + 1]) *
                             factorAt(0.5 * (positions[j] + positions[j + 1])));
         std::vector<double> chosen = equalChangePositions(positions, steps, fractions);
         chosen.front() = 0.0;

@@ -1,11 +1,10 @@
 #include "async_renderer.h"
 
-#include <QCoreApplication>
 #include <QPointer>
-#include <QThread>
 #include <QThreadPool>
 #include <QtConcurrent>
 
+#include "event_wait.h"
 #include "qt_image.h"
 #include "tfs/core/error.h"
 #include "worker_priority.h"
@@ -31,10 +30,7 @@ void AsyncRenderer::request(int channel, RenderJob job) {
 bool AsyncRenderer::busy() const { return inFlight_ > 0 || !pending_.isEmpty(); }
 
 void AsyncRenderer::waitForIdle() {
-    while (busy()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
+    processEventsWhile([this] { return busy(); });
 }
 
 void AsyncRenderer::start(int channel, RenderJob job) {

@@ -1,6 +1,5 @@
 #include "comparison_panel.h"
 
-#include <QCoreApplication>
 #include <QGridLayout>
 #include <QLabel>
 #include <QPointer>
@@ -11,6 +10,7 @@
 #include <QtCharts>
 #include <QtConcurrent>
 
+#include "event_wait.h"
 #include "qt_image.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
@@ -94,7 +94,7 @@ ComparisonPanel::ComparisonPanel(StudioModel* studio, TimelineModel* timeline, Q
 }
 
 ComparisonPanel::~ComparisonPanel() {
-    while (running_) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    processEventsWhile([this] { return running_; });
 }
 
 bool ComparisonPanel::compare() {

@@ -1,11 +1,10 @@
 #include "edit_runner.h"
 
-#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QPointer>
-#include <QThread>
 #include <QtConcurrent>
 
+#include "event_wait.h"
 #include "qt_image.h"
 #include "tfs/core/error.h"
 #include "worker_priority.h"
@@ -24,10 +23,7 @@ void EditRunner::cancel() {
 }
 
 void EditRunner::wait() {
-    while (running_) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
+    processEventsWhile([this] { return running_; });
 }
 
 bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest request) {

@@ -2,7 +2,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -17,6 +16,7 @@
 #include <QToolButton>
 #include <QtConcurrent>
 
+#include "event_wait.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
 #include "tfs/export/pipeline.h"
@@ -82,7 +82,7 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
 
 ExportDialog::~ExportDialog() {
     cancelExport();
-    while (running_) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    processEventsWhile([this] { return running_; });
 }
 
 void ExportDialog::setOutputPath(const QString& path) { path_->setText(path); }

@@ -1,10 +1,9 @@
 #include "tween_runner.h"
 
-#include <QCoreApplication>
 #include <QPointer>
-#include <QThread>
 #include <QtConcurrent>
 
+#include "event_wait.h"
 #include "worker_priority.h"
 
 namespace tfs::gui {
@@ -21,10 +20,7 @@ void TweenRunner::cancel() {
 }
 
 void TweenRunner::wait() {
-    while (running_) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
+    processEventsWhile([this] { return running_; });
 }
 
 bool TweenRunner::start(std::shared_ptr<const PreparedVolume> volume, timeline::Animation animation,
