@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tfs/core/error.h"
+#include "tfs/core/parallel.h"
 
 namespace tfs::video {
 
@@ -88,7 +89,7 @@ int writeComparison(const timeline::Animation& animation, const timeline::Sequen
     for (const timeline::Keyframe& k : animation.keyframes) labels.push_back(k.label);
     const std::vector<Caption> captions = captionTrack(labels, similarity);
     const std::vector<double> fractions = progressFractions(durations);
-    const int workers = std::min(workerCount(settings.pipeline.workers), std::max(count, 1));
+    const int workers = std::min(resolveThreads(settings.pipeline.workers), std::max(count, 1));
     struct Fonts {
         text::Font title, caption;
     };

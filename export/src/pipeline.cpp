@@ -13,13 +13,9 @@
 #include <thread>
 
 #include "tfs/core/error.h"
+#include "tfs/core/parallel.h"
 
 namespace tfs::video {
-
-int workerCount(int requested) {
-    if (requested > 0) return requested;
-    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
 
 int removeStaleTemporaries(const std::filesystem::path& out, std::chrono::seconds minAge) {
     namespace fs = std::filesystem;
@@ -121,7 +117,7 @@ int encodeFrames(int count, const FrameMaker& make, const std::vector<double>& d
                     std::to_string(count) + " frames");
     const auto start = std::chrono::steady_clock::now();
     VideoEncoder encoder(out, settings);  // checks the folder before any frame is made
-    const int workers = std::min(workerCount(options.workers), count);
+    const int workers = std::min(resolveThreads(options.workers), count);
     const int depth = options.queueDepth > 0 ? options.queueDepth : 2 * workers;
     // With a moving bar at a constant rate each period is its own frame: repeats decided here
     // by the encoder's own rounding (frameRepeats), each added for exactly one period.
@@ -214,13 +210,13 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
         throw InputError(out.string(), "export size " + std::to_string(encoder.width) + "x" +
                                            std::to_string(encoder.height) + " is below 1 pixel");
     const int count = static_cast<int>(sequence.frames.size());
-    const int workers = std::min(workerCount(settings.pipeline.workers), std::max(count, 1));
+    const int workers = std::min(resolveThreads(settings.pipeline.workers), std::max(count, 1));
     RenderSettings render = timeline::renderSettings(animation);
     render.width = encoder.width;
     render.height = encoder.height;
     const bool reusable = sameRender(render, timeline::renderSettings(animation));
     // Frames in parallel, each on its share of the cores (all of them when there are few frames).
-    render.threads = std::max(1, workerCount(0) / workers);
+    render.threads = std::max(1, resolveThreads(0) / workers);
     FrameRenderer renderer(volume, settings.volumeKey, render, FrameCache(settings.cacheDir));
 
     std::vector<std::string> labels;

@@ -43,15 +43,16 @@ void run(const CompareArgs& a) {
     }
     writeFileAtomic(out / "compare.json", summary.dump(2) + "\n");
     // Orange: linear, green: similarity (mean delta E between consecutive frames).
-    writePng(out / "change.png",
-             timeline::changePlot({&runs[0].metrics, &runs[1].metrics}, {"linear", "similarity"}));
+    const Image change =
+        timeline::changePlot({&runs[0].metrics, &runs[1].metrics}, {"linear", "similarity"});
+    writePng(out / "change.png", change);
     // The comparison video (docs/export.md): linear left, similarity right, captions on, the
     // change plot below.
     video::ComparisonSettings video;
     video.encoder.fps = animation.fps;
-    const int encoded = video::writeComparison(animation, runs[0].sequence, runs[1].sequence,
-                                               readPng(out / "change.png"), runs[1].durations,
-                                               out / "comparison.mp4", video);
+    const int encoded =
+        video::writeComparison(animation, runs[0].sequence, runs[1].sequence, change,
+                               runs[1].durations, out / "comparison.mp4", video);
     std::printf("comparison video: %s (%d frames)\n", (out / "comparison.mp4").string().c_str(),
                 encoded);
 }

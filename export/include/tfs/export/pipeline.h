@@ -38,9 +38,6 @@ struct PipelineOptions {
     std::function<void(int frame, const Image& image)> onFrame;
 };
 
-/// The worker count `requested` gives (0 = hardware threads, at least 1).
-int workerCount(int requested);
-
 /// Removes what a killed export to `out` left behind: ".<name>.tmp-*" beside it (the encoder's
 /// temporaries, files or folders) not modified for `minAge` (a live export keeps writing its
 /// own). Returns how many went. Throws nothing.
