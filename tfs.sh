@@ -91,7 +91,7 @@ demo() {
     local ct=$ROOT/samples/data/ct-head.nhdr mri=$ROOT/samples/data/mri-head.nii.gz
     local project=$ROOT/samples/projects/ct-presentation.json
     # The similarity tweens are solved once, by compare; export takes them from its cache.
-    log "tweening skin -> bone -> skull under translucent skin, linearly and by similarity"
+    log "tweening skin -> bone -> skull under translucent skin: linearly, by optimal transport and by similarity"
     log "  (a genetic search per in-between: ~3 min on 2 cores; cached for the next run)"
     "$cli" compare "$project" -o "$out/compare"
     # Even pacing re-times the solved in-betweens to equal image change (renders only).
@@ -111,8 +111,8 @@ demo() {
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear
     log "done: the presentation video $out/presentation.mp4"
-    log "  the comparison video $out/compare/comparison.mp4 (linear left, similarity right),"
-    log "  its plots $out/compare/change.png and $out/compare/{linear,similarity}/similarity.png"
+    log "  the comparison video $out/compare/comparison.mp4 (linear, optimal transport, similarity),"
+    log "  its plots $out/compare/change.png and $out/compare/{linear,ot,similarity}/similarity.png"
     log "  images in $out; the fused TF and its report in $out/fuse-skin-bone"
     log "  (comparison.png: sources, best linear TF combination, edit result)"
 }

@@ -8,7 +8,7 @@ tfs_add_module(similarity PUBLIC_DEPS tfs_core PRIVATE_DEPS opencv_core opencv_i
 tfs_add_module(optimize PUBLIC_DEPS tfs_core)
 tfs_add_module(selection PUBLIC_DEPS tfs_core tfs_render tfs_tf PRIVATE_DEPS opencv_core opencv_imgproc)
 tfs_add_module(edit PUBLIC_DEPS tfs_core tfs_tf tfs_io tfs_render tfs_similarity tfs_optimize
-    PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+    PRIVATE_DEPS tfs_text nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
 foreach(module core similarity selection edit)
     get_target_property(kind tfs_${module} TYPE)
     if(NOT kind STREQUAL "INTERFACE_LIBRARY")

@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(tfs_test_support STATIC support/phantoms.cpp support/test_paths.cpp)
+add_library(tfs_test_support STATIC support/test_paths.cpp)
 target_include_directories(tfs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(tfs_test_support PUBLIC tfs_core GTest::gtest)
 # So a test binary run by hand (not through CTest) still finds baselines and its scratch folder.

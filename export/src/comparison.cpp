@@ -47,71 +47,97 @@ void blit(Image& dst, const Image& src, int x0, int y0) {
 
 }  // namespace
 
-Image comparisonFrame(const Image& linear, const Image& similarity, const Image& plot,
-                      const Caption& caption, double progress, const OverlaySettings& overlay,
-                      const text::Font& titleFont, const text::Font& captionFont) {
-    if (linear.width != similarity.width || linear.height != similarity.height)
-        throw Error("comparison panels differ in size");
-    const int panels = 2 * linear.width + kGap;
-    const Image chart = shrinkToWidth(plot, panels);
+const char* columnTitle(timeline::TweenMethod method) {
+    switch (method) {
+        case timeline::TweenMethod::Linear:
+            return kLinearLabel;
+        case timeline::TweenMethod::OptimalTransport:
+            return kTransportLabel;
+        default:
+            return kSimilarityLabel;
+    }
+}
+
+Image comparisonFrame(const std::vector<Image>& panels, const std::vector<std::string>& titles,
+                      const Image& plot, const Caption& caption, double progress,
+                      const OverlaySettings& overlay, const text::Font& titleFont,
+                      const text::Font& captionFont) {
+    if (panels.empty()) throw Error("comparison without panels");
+    if (titles.size() != panels.size()) throw Error("comparison titles and panels differ");
+    const int pw = panels[0].width, ph = panels[0].height;
+    for (const Image& p : panels)
+        if (p.width != pw || p.height != ph) throw Error("comparison panels differ in size");
+    const int n = static_cast<int>(panels.size());
+    const int row = n * pw + (n - 1) * kGap;
+    const Image chart = shrinkToWidth(plot, row);
     const int title = titleFont.measure(kLinearLabel).height() + 10;
     const int bar = overlay.progressBar ? 12 : 0;  // the thickest bar and a margin
-    int width = panels, height = title + linear.height + kGap + chart.height + bar;
+    int width = row, height = title + ph + kGap + chart.height + bar;
     width += width % 2;
     height += height % 2;
     Image out(width, height);
     std::fill(out.rgb.begin(), out.rgb.end(), kPaper);
     const int baseline = (title + titleFont.measure(kLinearLabel).ascent) / 2;
-    titleFont.draw(out, linear.width / 2, baseline, kLinearLabel, {40, 40, 40},
-                   text::Align::Center);
-    titleFont.draw(out, linear.width + kGap + similarity.width / 2, baseline, kSimilarityLabel,
-                   {40, 40, 40}, text::Align::Center);
-    for (int side = 0; side < 2; ++side) {
-        Image panel = side == 0 ? linear : similarity;
+    for (int k = 0; k < n; ++k) {
+        const int x0 = k * (pw + kGap);
+        titleFont.draw(out, x0 + pw / 2, baseline, titles[static_cast<std::size_t>(k)],
+                       {40, 40, 40}, text::Align::Center);
+        Image panel = panels[static_cast<std::size_t>(k)];
         if (overlay.captions) drawCaption(panel, caption, captionFont);
-        blit(out, panel, side * (linear.width + kGap), title);
+        blit(out, panel, x0, title);
     }
-    blit(out, chart, (width - chart.width) / 2, title + linear.height + kGap);
+    blit(out, chart, (width - chart.width) / 2, title + ph + kGap);
     if (overlay.progressBar) drawProgressBar(out, progress);
     return out;
 }
 
-int writeComparison(const timeline::Animation& animation, const timeline::Sequence& linear,
-                    const timeline::Sequence& similarity, const Image& plot,
+int writeComparison(const timeline::Animation& animation,
+                    const std::vector<ComparisonColumn>& columns, const Image& plot,
                     const std::vector<double>& durations, const std::filesystem::path& out,
                     const ComparisonSettings& settings) {
-    if (linear.frames.size() != similarity.frames.size())
-        throw InputError(out.string(), "the two tweens have " +
-                                           std::to_string(linear.frames.size()) + " and " +
-                                           std::to_string(similarity.frames.size()) + " frames");
-    const int count = static_cast<int>(linear.frames.size());
+    if (columns.empty()) throw InputError(out.string(), "a comparison needs at least one tween");
+    const timeline::Sequence& first = *columns.front().sequence;
+    std::vector<std::string> titles;
+    for (const ComparisonColumn& c : columns) {
+        titles.push_back(c.title);
+        if (c.sequence->frames.size() != first.frames.size())
+            throw InputError(out.string(),
+                             "the tweens have " + std::to_string(first.frames.size()) + " and " +
+                                 std::to_string(c.sequence->frames.size()) + " frames");
+    }
+    const int count = static_cast<int>(first.frames.size());
     std::vector<std::string> labels;
     for (const timeline::Keyframe& k : animation.keyframes) labels.push_back(k.label);
-    const std::vector<Caption> captions = captionTrack(labels, similarity);
+    const std::vector<Caption> captions = captionTrack(labels, first);
     const std::vector<double> fractions = progressFractions(durations);
     const int workers = std::min(resolveThreads(settings.pipeline.workers), std::max(count, 1));
     struct Fonts {
         text::Font title, caption;
     };
     std::vector<std::optional<Fonts>> fonts(static_cast<std::size_t>(workers));
-    const int panelHeight = count > 0 ? linear.frames[0].image.height : 0;
+    const int panelHeight = count > 0 ? first.frames[0].image.height : 0;
+    auto panelsAt = [&](std::size_t k) {
+        std::vector<Image> panels;
+        for (const ComparisonColumn& c : columns) panels.push_back(c.sequence->frames[k].image);
+        return panels;
+    };
     const FrameMaker make = [&](int j, int w) {
         auto& f = fonts[static_cast<std::size_t>(w)];
         if (!f)
             f.emplace(Fonts{text::Font(std::max(12, panelHeight / 16)),
                             text::Font(captionFontHeight(panelHeight))});
         const auto k = static_cast<std::size_t>(j);
-        return comparisonFrame(linear.frames[k].image, similarity.frames[k].image, plot,
-                               captions[k], fractions[k], settings.overlay, f->title, f->caption);
+        return comparisonFrame(panelsAt(k), titles, plot, captions[k], fractions[k],
+                               settings.overlay, f->title, f->caption);
     };
     EncoderSettings encoder = settings.encoder;
     if (count > 0) {
         // The layout decides the size: compose frame 0 once to learn it.
         text::Font title(std::max(12, panelHeight / 16)), caption(captionFontHeight(panelHeight));
-        const Image first = comparisonFrame(linear.frames[0].image, similarity.frames[0].image,
-                                            plot, captions[0], 0, settings.overlay, title, caption);
-        encoder.width = first.width;
-        encoder.height = first.height;
+        const Image composed = comparisonFrame(panelsAt(0), titles, plot, captions[0], 0,
+                                               settings.overlay, title, caption);
+        encoder.width = composed.width;
+        encoder.height = composed.height;
     }
     PipelineOptions pipeline = settings.pipeline;
     pipeline.workers = workers;

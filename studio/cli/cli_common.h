@@ -53,5 +53,6 @@ void addCompareCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addSelectCommand(CLI::App& app);
 void addViewpointCommand(CLI::App& app);
+void addMetricCheckCommand(CLI::App& app);
 
 }  // namespace tfs::cli

@@ -1,5 +1,7 @@
-// `tfstudio-cli compare PROJECT.json -o OUTDIR`: the same keyframes tweened linearly and by
-// similarity, each into its own folder, with both metric sets and a plot of the frame changes.
+// `tfstudio-cli compare PROJECT.json -o OUTDIR`: the same keyframes tweened linearly, by optimal
+// transport and by similarity, each into its own folder, with the metric sets, one plot of the
+// frame changes and a video of the three side by side.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -28,31 +30,43 @@ void run(const CompareArgs& a) {
     const std::filesystem::path out = a.choices.outDir;
     nlohmann::json summary;
     std::vector<timeline::ExportSummary> runs;
-    for (auto method : {timeline::TweenMethod::Linear, timeline::TweenMethod::Similarity}) {
+    using timeline::TweenMethod;
+    const std::vector<TweenMethod> methods{TweenMethod::Linear, TweenMethod::OptimalTransport,
+                                           TweenMethod::Similarity};
+    for (TweenMethod method : methods) {
         options.method = method;
         const std::string name = timeline::toString(method);
         runs.push_back(timeline::exportAnimation(volume, animation, options, out / name));
         const auto& m = runs.back().metrics;
+        double largestStep = 0;
+        for (const auto& seg : m.segments) largestStep = std::max(largestStep, seg.maxStepShare);
         summary[name] = {{"non_uniformity", m.nonUniformity},
                          {"mean_target_error", m.meanTargetError},
                          {"monotone", m.monotone},
+                         {"max_step_share", largestStep},
+                         {"max_grain_ratio", m.maxGrainRatio},
                          {"seconds", runs.back().seconds}};
-        std::printf("%-10s non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n", name.c_str(),
-                    m.nonUniformity, m.meanTargetError, m.monotone ? "monotone" : "NOT monotone",
-                    runs.back().seconds);
+        std::printf(
+            "%-10s non-uniformity %.3f, largest step %.0f %% of its segment, grain %.2f x the "
+            "keyframes', mean |S - target| %.3f, %s, %.1f s\n",
+            name.c_str(), m.nonUniformity, 100 * largestStep, m.maxGrainRatio, m.meanTargetError,
+            m.monotone ? "monotone" : "NOT monotone", runs.back().seconds);
     }
     writeFileAtomic(out / "compare.json", summary.dump(2) + "\n");
-    // Orange: linear, green: similarity (mean delta E between consecutive frames).
-    const Image change =
-        timeline::changePlot({&runs[0].metrics, &runs[1].metrics}, {"linear", "similarity"});
+    // Mean delta E between consecutive frames. Listed linear, similarity, ot so that the plot keeps
+    // its colours (orange, green) and optimal transport comes in purple.
+    const Image change = timeline::changePlot(
+        {&runs[0].metrics, &runs[2].metrics, &runs[1].metrics}, {"linear", "similarity", "ot"});
     writePng(out / "change.png", change);
-    // The comparison video (docs/export.md): linear left, similarity right, captions on, the
-    // change plot below.
+    // The comparison video (docs/export.md): the three tweens left to right in the order above,
+    // captions on, the change plot below.
     video::ComparisonSettings video;
     video.encoder.fps = animation.fps;
-    const int encoded =
-        video::writeComparison(animation, runs[0].sequence, runs[1].sequence, change,
-                               runs[1].durations, out / "comparison.mp4", video);
+    std::vector<video::ComparisonColumn> columns;
+    for (std::size_t r = 0; r < runs.size(); ++r)
+        columns.push_back({video::columnTitle(methods[r]), &runs[r].sequence});
+    const int encoded = video::writeComparison(animation, columns, change, runs.back().durations,
+                                               out / "comparison.mp4", video);
     std::printf("comparison video: %s (%d frames)\n", (out / "comparison.mp4").string().c_str(),
                 encoded);
 }
@@ -61,11 +75,11 @@ void run(const CompareArgs& a) {
 
 void addCompareCommand(CLI::App& app) {
     auto a = std::make_shared<CompareArgs>();
-    CLI::App* sub =
-        app.add_subcommand("compare", "Tween a project linearly and by similarity; compare");
+    CLI::App* sub = app.add_subcommand(
+        "compare", "Tween a project linearly, by optimal transport and by similarity; compare");
     timeline::RunChoices& c = a->choices;
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
-    sub->add_option("-o,--out", c.outDir, "Output folder (linear/, similarity/, compare.json)")
+    sub->add_option("-o,--out", c.outDir, "Output folder (linear/, ot/, similarity/, compare.json)")
         ->required();
     addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });

@@ -9,6 +9,7 @@
 #include "tfs/core/error.h"
 #include "tfs/edit/edit_report.h"
 #include "tfs/edit/edit_spec.h"
+#include "tfs/edit/energy.h"
 #include "tfs/optimize/optimizer.h"
 #include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
@@ -33,7 +34,7 @@ void prepareOutDir(const std::filesystem::path& dir) {
 
 void run(const EditArgs& a) {
     // Flag values first: a typo must not cost a volume load.
-    if (!a.metric.empty()) flagged("--metric", [&] { (void)makeMetric(a.metric); });
+    if (!a.metric.empty()) flagged("--metric", [&] { (void)parseEnergy(a.metric); });
     if (!a.optimizer.empty()) flagged("--optimizer", [&] { (void)makeOptimizer(a.optimizer); });
     if (a.size && (*a.size < 16 || *a.size > 4096))
         throw InputError("--size must lie between 16 and 4096 pixels");
@@ -84,12 +85,16 @@ void run(const EditArgs& a) {
     writeFileAtomic(out / "report.json", editReportJson(req, r));
     std::printf(
         "energy %.4f (best linear combination %.4f), %d generations, %ld evaluations, "
-        "%.2f s\n",
-        r.energy, r.linear.energy, r.generations, r.evaluations, r.seconds);
-    for (const auto& t : r.terms)
-        std::printf("  %-7s %-24s %-6s target %.2f  S %.3f  (floor %.3f)\n",
+        "%.2f s, %s\n",
+        r.energy, r.linear.energy, r.generations, r.evaluations, r.seconds, r.metric.c_str());
+    for (const auto& t : r.terms) {
+        std::printf("  %-7s %-24s %-6s target %.2f  S %.3f  (floor %.3f)",
                     toString(req.operations[t.operation].op), t.label.c_str(), t.role.c_str(),
                     t.target, t.similarity, t.floor);
+        if (t.visibilityShare >= 0) std::printf("  on screen %.0f %%", 100 * t.visibilityShare);
+        std::printf("\n");
+    }
+    for (const auto& note : r.notes) std::printf("  note: %s\n", note.c_str());
     std::printf("wrote %s\n", out.string().c_str());
 }
 
@@ -107,7 +112,9 @@ void addEditCommand(CLI::App& app) {
     sub->add_option("--population", args->population, "Population size");
     sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
     sub->add_option("--metric", args->metric,
-                    "Similarity metric: contour, contour-paper, ssim, hybrid");
+                    "Energy: a metric (edge, contour, contour-paper, ssim, hybrid), optionally "
+                    "+visibility and +smooth; default " +
+                        defaultEnergy());
     sub->add_option("--optimizer", args->optimizer, "ga (default) or cmaes");
     sub->add_flag("--compare-linear", args->compareLinear,
                   "Also write the best linear TF combination and a side-by-side comparison");

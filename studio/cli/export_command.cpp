@@ -128,7 +128,7 @@ void addExportCommand(CLI::App& app) {
     sub->add_flag("--progress-bar", a->progressBar, "A thin timeline bar along the bottom");
     sub->add_option("--cache", a->cache, "Frame and tween cache (default OUT's folder/.tfs-cache)");
     sub->add_option("--workers", a->workers, "Render threads (default: all cores)");
-    sub->add_option("--method", c.method, "similarity or linear: overrides every segment");
+    addMethodFlag(*sub, c);
     sub->add_flag("-q,--quiet", a->quiet, "No progress on stderr");
     addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });

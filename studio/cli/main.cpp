@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     tfs::cli::addExportCommand(app);
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
+    tfs::cli::addMetricCheckCommand(app);
     // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.
     if (argc > 1 && argv[1][0] != '-') {
         try {
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
                       << "' (expected info, render, edit, similarity, select, viewpoint, tween, "
-                         "compare or export; see "
+                         "compare, export or metric-check; see "
                          "--help)\n";
             return 2;
         }

@@ -11,7 +11,7 @@ namespace tfs::cli {
 namespace {
 
 struct SimilarityArgs {
-    std::string target, source, mask, metric = "contour";
+    std::string target, source, mask, metric = "edge";
     double threshold = 80.0;
     bool json = false;
 };
@@ -63,7 +63,8 @@ void addSimilarityCommand(CLI::App& app) {
     sub->add_option("--mask", args->mask, "Mask PNG on the source (white = selected)");
     sub->add_option("--threshold", args->threshold,
                     "contour-paper threshold on 8-bit (default 80)");
-    sub->add_option("--metric", args->metric, "contour (default), contour-paper, ssim, hybrid");
+    sub->add_option("--metric", args->metric,
+                    "edge (default), contour, contour-paper, ssim, hybrid");
     sub->add_flag("--json", args->json, "Machine-readable output");
     sub->callback([args] { run(*args); });
 }

@@ -1,4 +1,4 @@
-// `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear] [--pace alpha|even]
+// `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear|ot] [--pace alpha|even]
 // [--seed N]` renders an animation project (docs/timeline.md): frames, their TFs, display durations
 // and metrics.
 #include <cstdio>
@@ -37,7 +37,7 @@ void addTweenCommand(CLI::App& app) {
     timeline::RunChoices& c = a->choices;
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", c.outDir, "Output folder")->required();
-    sub->add_option("--method", c.method, "similarity or linear: overrides every segment");
+    addMethodFlag(*sub, c);
     addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });
 }

@@ -17,4 +17,9 @@ void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
     sub.add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
 }
 
+void addMethodFlag(CLI::App& sub, timeline::RunChoices& c) {
+    sub.add_option("--method", c.method,
+                   "linear, ot (optimal transport) or similarity: overrides every segment");
+}
+
 }  // namespace tfs::cli

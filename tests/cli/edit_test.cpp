@@ -75,7 +75,18 @@ TEST_F(EditTest, WritesTargetAndReport) {
         EXPECT_GE(s.get<double>(), 0.0);
         EXPECT_LE(s.get<double>(), 1.0);
     }
-    EXPECT_EQ(report["metric"], "contour");
+    EXPECT_EQ(report["metric"], "edge+visibility+smooth");
+    // Per source, its share of what reaches the screen; the energy's parts add up.
+    ASSERT_EQ(report["visibility_shares"].size(), 2u);
+    for (const auto& s : report["visibility_shares"]) {
+        EXPECT_GE(s.get<double>(), 0.0);
+        EXPECT_LE(s.get<double>(), 1.0);
+    }
+    const auto& parts = report["energy_parts"];
+    EXPECT_NEAR(report["energy"].get<double>(),
+                parts["image"].get<double>() + parts["visibility"].get<double>() +
+                    parts["smoothness"].get<double>() + parts["coherence"].get<double>(),
+                1e-9);
     EXPECT_GE(report["generations"].get<int>(), 1);
     EXPECT_LE(report["generations"].get<int>(), 3);
     EXPECT_GE(report["evaluations"].get<long>(), 10);

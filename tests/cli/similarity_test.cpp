@@ -68,8 +68,12 @@ TEST_F(SimilarityTest, MaskRestrictsTheSourceEdges) {
     writePng(dir_ / "s.png", source);
     writePng(dir_ / "m.png", maskOf(96, 48, 0, 0, 48, 48));
     const std::string common = "similarity " + quote(dir_ / "t.png") + " " + quote(dir_ / "s.png");
-    EXPECT_NEAR(parseScore(run(common)), 0.5, 0.02);
-    EXPECT_NEAR(parseScore(run(common + " --mask " + quote(dir_ / "m.png"))), 1.0, 1e-6);
+    EXPECT_NEAR(parseScore(run(common + " --metric contour")), 0.5, 0.02);
+    for (const char* metric : {"contour", "edge"})
+        EXPECT_NEAR(
+            parseScore(run(common + " --metric " + metric + " --mask " + quote(dir_ / "m.png"))),
+            1.0, 1e-6)
+            << metric;
 }
 
 TEST_F(SimilarityTest, JsonOutput) {
@@ -80,7 +84,7 @@ TEST_F(SimilarityTest, JsonOutput) {
     nlohmann::json j;
     ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out;
     EXPECT_NEAR(j["similarity"].get<double>(), 1.0, 1e-6);
-    EXPECT_EQ(j["metric"], "contour");
+    EXPECT_EQ(j["metric"], "edge");
     // A radius-12 disk's contour is about 2 pi 12 = 75 pixels long.
     EXPECT_GT(j["source_edge_pixels"].get<double>(), 50);
     EXPECT_LT(j["source_edge_pixels"].get<double>(), 160);
@@ -118,8 +122,16 @@ TEST_F(SimilarityTest, EmptyAndWrongSizeMask) {
 TEST_F(SimilarityTest, SourceWithoutEdges) {
     writePng(dir_ / "t.png", disk(48, 48, 24, 24, 12));
     writePng(dir_ / "flat.png", uniform(48, 48, 128));
-    expectBadInput(run("similarity " + quote(dir_ / "t.png") + " " + quote(dir_ / "flat.png")),
+    writePng(dir_ / "black.png", uniform(48, 48, 0));
+    // contour needs the source's edges; edge judges a source without contours by its
+    // appearance, and refuses only one that is blank (the background).
+    expectBadInput(run("similarity --metric contour " + quote(dir_ / "t.png") + " " +
+                       quote(dir_ / "flat.png")),
                    (dir_ / "flat.png").string());
+    EXPECT_EQ(run("similarity " + quote(dir_ / "t.png") + " " + quote(dir_ / "flat.png")).exitCode,
+              0);
+    expectBadInput(run("similarity " + quote(dir_ / "t.png") + " " + quote(dir_ / "black.png")),
+                   (dir_ / "black.png").string());
     // Edges outside the mask do not count either.
     writePng(dir_ / "corner.png", maskOf(48, 48, 0, 0, 6, 6));
     expectBadInput(run("similarity " + quote(dir_ / "t.png") + " " + quote(dir_ / "t.png") +

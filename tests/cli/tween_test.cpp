@@ -105,19 +105,51 @@ TEST_F(TweenCliTest, SimilarityTweenIsCachedOnASecondRun) {
     EXPECT_EQ(m2.at("frames"), m1.at("frames"));
 }
 
-TEST_F(TweenCliTest, CompareWritesBothMethodsAndThePlot) {
+TEST_F(TweenCliTest, OtTweenMovesTheOpacity) {
+    const fs::path out = dir_ / "ot";
+    const RunResult r =
+        run("tween " + quote(writeProject(project())) + " -o " + quote(out) + " --method ot");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json m = readJson(out / "metrics.json");
+    ASSERT_EQ(m.at("frames").size(), 5u);
+    EXPECT_NEAR(m.at("frames")[2].at("target_next").get<double>(), 0.5, 1e-12);  // ideal ramp
+    // The in-between is not the linear mix: a's opacity has moved, not faded.
+    const RunResult lin = run("tween " + quote(writeProject(project())) + " -o " +
+                              quote(dir_ / "lin") + " --method linear");
+    ASSERT_EQ(lin.exitCode, 0) << lin.err;
+    EXPECT_NE(readText(out / "frame_0002.tf.json"), readText(dir_ / "lin" / "frame_0002.tf.json"));
+    EXPECT_EQ(readText(out / "frame_0000.tf.json"), readText(dir_ / "lin" / "frame_0000.tf.json"));
+}
+
+/// The width of an MP4's first track (its 'tkhd' box; the CLI tests do not link libav).
+int mp4Width(const fs::path& path) {
+    const std::string bytes = readText(path);
+    const std::size_t at = bytes.find("tkhd");
+    if (at == std::string::npos || at + 100 > bytes.size()) return -1;
+    const bool wide = bytes[at + 4] == 1;             // version 1: 64-bit times
+    const std::size_t w = at + 4 + (wide ? 88 : 76);  // after the type, flags, times, matrix
+    auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
+    return (byte(w) << 8) | byte(w + 1);  // 16.16 fixed point: the integer part
+}
+
+TEST_F(TweenCliTest, CompareWritesAllThreeMethodsThePlotAndThreeColumns) {
     const fs::path out = dir_ / "cmp";
     const RunResult r = run("compare " + quote(writeProject(project("similarity", 3))) + " -o " +
                             quote(out) + kTinyGa);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    for (const char* name : {"linear/metrics.json", "similarity/metrics.json",
-                             "linear/frame_0003.png", "similarity/frame_0003.png", "change.png"})
+    for (const char* name : {"linear/metrics.json", "ot/metrics.json", "similarity/metrics.json",
+                             "linear/frame_0003.png", "ot/frame_0003.png",
+                             "similarity/frame_0003.png", "change.png", "comparison.mp4"})
         EXPECT_TRUE(fs::exists(out / name)) << name;
     const json c = readJson(out / "compare.json");
-    for (const char* method : {"linear", "similarity"}) {
+    for (const char* method : {"linear", "ot", "similarity"}) {
         EXPECT_TRUE(c.at(method).at("non_uniformity").is_number()) << method;
         EXPECT_TRUE(c.at(method).at("mean_target_error").is_number()) << method;
     }
+    for (const char* method : {"linear ", "ot ", "similarity "})
+        EXPECT_NE(r.out.find(method), std::string::npos) << r.out;
+    // Three 48 px panels 8 px apart.
+    EXPECT_EQ(mp4Width(out / "comparison.mp4"), 3 * 48 + 2 * 8);
 }
 
 TEST_F(TweenCliTest, BadProjectsAndFlagsAreOneLineErrors) {
@@ -140,6 +172,11 @@ TEST_F(TweenCliTest, BadProjectsAndFlagsAreOneLineErrors) {
     expectBadInput(tween(newer), "newer", out / "metrics.json");
     expectBadInput(tween(project(), " --pace bogus"), "--pace", out / "metrics.json");
     expectBadInput(tween(project(), " --method cubic"), "--method", out / "metrics.json");
+    const RunResult cubic = tween(project(), " --method cubic");
+    EXPECT_NE(cubic.err.find("linear, ot or similarity"), std::string::npos) << cubic.err;
+    json unknown = project();
+    unknown["segments"][0]["method"] = "spline";
+    expectBadInput(tween(unknown), "segments[0].method", out / "metrics.json");
     expectBadInput(
         run("compare " + quote(writeProject(project("linear", 0))) + " -o " + quote(out)), "frames",
         out / "compare.json");

@@ -242,16 +242,22 @@ TEST_F(EditTest, BadVotesAndMasksAreRejected) {
     EXPECT_THROW(runEdit(volume, r), InputError);
 }
 
-TEST_F(EditTest, SourceWithoutEdgesInItsMaskIsAnError) {
-    EditRequest r = request();
-    EditSource s = source("A", kA, 1.0);
-    s.mask = rectangleMask(128, 128, {0, 0, 8, 8});  // an empty corner
-    r.operations.push_back({EditOp::Fuse, {s}});
-    try {
-        runEdit(volume, r);
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("no edges"), std::string::npos) << e.what();
+TEST_F(EditTest, SourceTheMetricCannotScoreInItsMaskIsAnError) {
+    // An empty corner: blank for the default energy's edge metric, edge-free for contour.
+    for (const auto& [metric, reason] :
+         {std::pair{"edge+visibility+smooth", "blank"}, std::pair{"contour", "no edges"}}) {
+        EditRequest r = request();
+        r.metric = metric;
+        EditSource s = source("A", kA, 1.0);
+        s.mask = rectangleMask(128, 128, {0, 0, 8, 8});
+        r.operations.push_back({EditOp::Fuse, {s}});
+        try {
+            runEdit(volume, r);
+            FAIL() << "expected InputError for " << metric;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("source 1 (A)"), std::string::npos) << e.what();
+        }
     }
 }
 

@@ -5,11 +5,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -32,6 +34,7 @@
 #include "tf_panel.h"
 #include "tf_widget_editor.h"
 #include "tfs/tf/tf_io.h"
+#include "tfs/timeline/transport.h"
 #include "timeline_model.h"
 #include "timeline_panel.h"
 #include "tween_runner.h"
@@ -83,6 +86,7 @@ class StudioTest : public QObject {
     void widgetDragIsOneUndoStep();
     void widgetEditorShowsTheGradientHistogram();
     void tweensTwoKeyframes();
+    void segmentMethodComboOffersThreeMethods();
     void draggingTheRulerRetimesAKeyframe();
     void exportsAShortVideo();
     void projectRoundTripAndCorruptProject();
@@ -186,6 +190,14 @@ void StudioTest::rectangleFuseChangesTheTargetAndUndoRevertsIt() {
     QVERIFY(rendersIdle(*window_));
     QVERIFY(window_->renders()->viewportImage() != targetBefore);
     QCOMPARE(model->history().back().label, QString("Edit (fuse)"));
+    // The selected source shows what the edit measured for it: S and its share of the screen;
+    // the unselected one took no part.
+    const QLabel* result = window_->editWorkspace()->slotWidget(1)->resultLabel();
+    QVERIFY(result->isVisibleTo(window_->editWorkspace()));
+    QVERIFY2(result->text().startsWith("S ") && result->text().contains("% on screen"),
+             qPrintable(result->text()));
+    QVERIFY(!window_->editWorkspace()->slotWidget(0)->resultLabel()->isVisibleTo(
+        window_->editWorkspace()));
 
     model->undoStack()->undo();
     QCOMPARE(text(model->targetTf()), tfBefore);
@@ -390,6 +402,43 @@ void StudioTest::tweensTwoKeyframes() {
     QCOMPARE(panel->scrubber()->maximum(), 4);
     QVERIFY(waitUntil([&] { return !panel->thumbnailRenderer()->busy(); }, 30000));
     QVERIFY(!timeline->thumbnails()[1].isNull());
+}
+
+void StudioTest::segmentMethodComboOffersThreeMethods() {
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    auto* combo = qobject_cast<QComboBox*>(panel->segmentTable()->cellWidget(0, 1));
+    QVERIFY(combo);
+    QCOMPARE(combo->count(), 3);
+    QCOMPARE(combo->itemText(0), QString("Linear"));
+    QCOMPARE(combo->itemText(1), QString("Optimal transport"));
+    QCOMPARE(combo->itemText(2), QString("Similarity"));
+    QCOMPARE(combo->currentIndex(), 0);  // the segment is linear
+    // tweensTwoKeyframes set 4 frames on the model, which the table does not show: set it there.
+    auto* frames = qobject_cast<QSpinBox*>(panel->segmentTable()->cellWidget(0, 2));
+    QVERIFY(frames);
+    frames->setValue(4);
+    combo->setCurrentIndex(1);
+    QCOMPARE(timeline->segments()[0].method, timeline::TweenMethod::OptimalTransport);
+    QTest::mouseClick(panel->generateButton(), Qt::LeftButton);
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    QCOMPARE(int(timeline->frames().size()), 5);
+    // The middle frame is the transported TF halfway between the keyframes.
+    const auto expected =
+        timeline::transport(timeline->keyframes()[0].tf, timeline->keyframes()[1].tf, 0.5);
+    const auto& mid = timeline->frames()[2].tf;
+    QVERIFY(!is2D(mid) && !is2D(expected));
+    for (double x : {-500.0, 0.0, 200.0, 500.0, 1000.0})
+        QVERIFY(std::abs(std::get<TransferFunction1D>(mid).opacityAt(x) -
+                         std::get<TransferFunction1D>(expected).opacityAt(x)) < 1e-12);
+    // Back to linear for the tests that follow, through the table again.
+    auto* again = qobject_cast<QComboBox*>(panel->segmentTable()->cellWidget(0, 1));
+    QVERIFY(again);
+    QCOMPARE(again->currentIndex(), 1);
+    again->setCurrentIndex(0);
+    QCOMPARE(timeline->segments()[0].method, timeline::TweenMethod::Linear);
+    QTest::mouseClick(panel->generateButton(), Qt::LeftButton);
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
 }
 
 void StudioTest::draggingTheRulerRetimesAKeyframe() {

@@ -37,8 +37,8 @@ double constantSsim(double a, double b) {
     return (2 * a * b + c1) / (a * a + b * b + c1);
 }
 
-TEST(Registry, NamesTheFourMetricsDefaultFirst) {
-    const std::vector<std::string> expected{"contour", "contour-paper", "ssim", "hybrid"};
+TEST(Registry, NamesTheFiveMetricsDefaultFirst) {
+    const std::vector<std::string> expected{"edge", "contour", "contour-paper", "ssim", "hybrid"};
     EXPECT_EQ(metricNames(), expected);
     for (const auto& name : metricNames()) EXPECT_EQ(makeMetric(name)->name(), name);
 }
@@ -49,7 +49,7 @@ TEST(Registry, UnknownNameListsTheKnownOnes) {
         FAIL() << "expected InputError";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("'psnr'"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("contour, contour-paper, ssim, hybrid"),
+        EXPECT_NE(std::string(e.what()).find("edge, contour, contour-paper, ssim, hybrid"),
                   std::string::npos);
     }
 }

@@ -45,6 +45,8 @@ TEST(Export, RunOptionsRejectBadFlags) {
     EXPECT_THROW(runOptions(c, {}), InputError);
     c.method = "linear";
     EXPECT_EQ(*runOptions(c, {}).method, TweenMethod::Linear);
+    c.method = "ot";
+    EXPECT_EQ(*runOptions(c, {}).method, TweenMethod::OptimalTransport);
     EXPECT_EQ(runOptions(c, {}).pace, Pace::Alpha);
     c.pace = "even";
     EXPECT_EQ(runOptions(c, {}).pace, Pace::Even);

@@ -82,6 +82,21 @@ TEST_F(ProjectTest, ReadsTheIssueFormAndRoundTrips) {
     EXPECT_NE(readFile(dir / "copy.json").find("\"tf/a.json\""), std::string::npos);
 }
 
+TEST(TweenMethods, NamesRoundTripAndAnUnknownOneListsThem) {
+    EXPECT_STREQ(toString(TweenMethod::OptimalTransport), "ot");
+    for (TweenMethod m :
+         {TweenMethod::Linear, TweenMethod::OptimalTransport, TweenMethod::Similarity})
+        EXPECT_EQ(parseMethod(toString(m), "method"), m);
+    try {
+        parseMethod("cubic", "p.json: segments[0].method");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("expected linear, ot or similarity"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
     EXPECT_NE(error(text(R"(, "lod": [{"merge": [1, 3], "votes": [0.5, 0.5]}])"))
                   .find("lod[0].merge: keyframe index 3 out of range"),

@@ -69,18 +69,24 @@ ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& ani
     writeFileAtomic(out / "durations.json", durations.dump(2) + "\n");
     nlohmann::json m = nlohmann::json::parse(metricsJson(s.metrics));
     m["tween_seconds"] = s.seconds;
+    // Each segment's entry: how it was made, then how smooth it came out (metricsJson).
+    const nlohmann::json measured = m.value("segments", nlohmann::json::array());
     nlohmann::json segments = nlohmann::json::array();
-    for (const SegmentTween& t : s.sequence.segments)
-        segments.push_back({{"floor_prev", t.floor1},
-                            {"floor_next", t.floor2},
-                            {"cache_hit", t.cacheHit},
-                            {"re_solved", t.resolved},
-                            {"held", t.held},
-                            {"seconds", t.seconds},
-                            {"paced", t.paced},
-                            {"pace_cv_before", t.paceBefore},
-                            {"pace_cv_after", t.paceAfter},
-                            {"pace_renders", t.paceRenders}});
+    for (std::size_t i = 0; i < s.sequence.segments.size(); ++i) {
+        const SegmentTween& t = s.sequence.segments[i];
+        nlohmann::json entry{{"floor_prev", t.floor1},
+                             {"floor_next", t.floor2},
+                             {"cache_hit", t.cacheHit},
+                             {"re_solved", t.resolved},
+                             {"held", t.held},
+                             {"seconds", t.seconds},
+                             {"paced", t.paced},
+                             {"pace_cv_before", t.paceBefore},
+                             {"pace_cv_after", t.paceAfter},
+                             {"pace_renders", t.paceRenders}};
+        if (i < measured.size()) entry.update(measured[i]);
+        segments.push_back(std::move(entry));
+    }
     m["segments"] = segments;
     writeFileAtomic(out / "metrics.json", m.dump(2) + "\n");
     std::vector<double> s1, s2, t1, t2;

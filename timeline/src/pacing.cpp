@@ -10,9 +10,11 @@
 #include <utility>
 
 #include "tfs/core/error.h"
+#include "tfs/edit/energy.h"
 #include "tfs/similarity/metric.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/sequence_metrics.h"
+#include "tfs/timeline/transport.h"
 
 namespace tfs::timeline {
 
@@ -72,7 +74,9 @@ TransferFunction tfAt(const TweenPath& path, double u) {
     std::size_t i = static_cast<std::size_t>(std::upper_bound(k.begin(), k.end(), u) - k.begin());
     --i;  // k[i] <= u < k[i + 1]
     if (u == k[i] || !(k[i + 1] > k[i])) return path.tfs[i];
-    return lerp(path.tfs[i], path.tfs[i + 1], (u - k[i]) / (k[i + 1] - k[i]));
+    const double f = (u - k[i]) / (k[i + 1] - k[i]);
+    return path.transport ? transport(path.tfs[i], path.tfs[i + 1], f)
+                          : lerp(path.tfs[i], path.tfs[i + 1], f);
 }
 
 namespace {
@@ -94,6 +98,7 @@ PacingReport paceSegment(const PreparedVolume& volume, const Keyframe& p1, const
     path.c1 = p1.camera.value_or(camera);
     path.c2 = p2.camera.value_or(camera);
     const bool similarity = segment.method == TweenMethod::Similarity;
+    path.transport = segment.method == TweenMethod::OptimalTransport;
     path.knots.push_back(0.0);
     path.tfs.push_back(similarity ? blendForm(p1, p2, false) : p1.tf);
     if (similarity)
@@ -153,7 +158,8 @@ PacingReport paceSegment(const PreparedVolume& volume, const Keyframe& p1, const
     auto findAdmissible = [&] {
         admissible.clear();
         if (options.metric.empty()) return;
-        const auto metric = makeMetric(options.metric);
+        // The image metric of the energy: monotone in what S measures on screen.
+        const auto metric = makeMetric(parseEnergy(options.metric).metric);
         const auto k1 = metric->prepareSource(imageAt(0.0), nullptr);
         const auto k2 = metric->prepareSource(imageAt(1.0), nullptr);
         if (!k1->scorable() || !k2->scorable()) return;

@@ -15,7 +15,14 @@ using nlohmann::json;
 
 const char* toString(Role role) { return role == Role::Focus ? "focus" : "context"; }
 const char* toString(TweenMethod method) {
-    return method == TweenMethod::Linear ? "linear" : "similarity";
+    switch (method) {
+        case TweenMethod::Linear:
+            return "linear";
+        case TweenMethod::OptimalTransport:
+            return "ot";
+        default:
+            return "similarity";
+    }
 }
 const char* toString(Easing easing) {
     switch (easing) {
@@ -32,8 +39,9 @@ const char* toString(Easing easing) {
 
 TweenMethod parseMethod(const std::string& name, const std::string& what) {
     if (name == "linear") return TweenMethod::Linear;
+    if (name == "ot") return TweenMethod::OptimalTransport;
     if (name == "similarity") return TweenMethod::Similarity;
-    throw InputError(what, "unknown method '" + name + "' (expected linear or similarity)");
+    throw InputError(what, "unknown method '" + name + "' (expected linear, ot or similarity)");
 }
 
 Easing parseEasing(const std::string& name, const std::string& what) {

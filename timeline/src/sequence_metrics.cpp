@@ -6,44 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "tfs/core/error.h"
+#include "tfs/edit/energy.h"
 #include "tfs/similarity/metric.h"
 
 namespace tfs::timeline {
-
-std::array<double, 3> srgbToLab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
-    auto linear = [](std::uint8_t v) {
-        const double c = v / 255.0;
-        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    };
-    const double r = linear(r8), g = linear(g8), b = linear(b8);
-    // sRGB -> XYZ (D65), normalised by the D65 white.
-    const double x = (0.4124564 * r + 0.3575761 * g + 0.1804375 * b) / 0.95047;
-    const double y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
-    const double z = (0.0193339 * r + 0.1191920 * g + 0.9503041 * b) / 1.08883;
-    auto f = [](double t) {
-        constexpr double d = 6.0 / 29.0;
-        return t > d * d * d ? std::cbrt(t) : t / (3 * d * d) + 4.0 / 29.0;
-    };
-    const double fx = f(x), fy = f(y), fz = f(z);
-    return {116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)};
-}
-
-double meanLabDifference(const Image& a, const Image& b) {
-    if (a.width != b.width || a.height != b.height)
-        throw Error("meanLabDifference: images differ in size");
-    const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
-    if (n == 0) return 0.0;
-    double sum = 0;
-    for (std::size_t p = 0; p < n; ++p) {
-        const std::uint8_t* pa = a.rgb.data() + 3 * p;
-        const std::uint8_t* pb = b.rgb.data() + 3 * p;
-        if (pa[0] == pb[0] && pa[1] == pb[1] && pa[2] == pb[2]) continue;
-        const auto la = srgbToLab(pa[0], pa[1], pa[2]), lb = srgbToLab(pb[0], pb[1], pb[2]);
-        sum += std::sqrt((la[0] - lb[0]) * (la[0] - lb[0]) + (la[1] - lb[1]) * (la[1] - lb[1]) +
-                         (la[2] - lb[2]) * (la[2] - lb[2]));
-    }
-    return sum / static_cast<double>(n);
-}
 
 double coefficientOfVariation(const std::vector<double>& v) {
     if (v.size() < 2) return 0.0;
@@ -56,8 +22,28 @@ double coefficientOfVariation(const std::vector<double>& v) {
     return std::sqrt(var / static_cast<double>(v.size())) / mean;
 }
 
+double grain(const Image& image) {
+    const int w = image.width, h = image.height;
+    if (w < 3 || h < 3) return 0.0;
+    std::vector<float> grey(std::size_t(w) * h);
+    for (std::size_t p = 0; p < grey.size(); ++p) {
+        const std::uint8_t* px = image.rgb.data() + 3 * p;
+        grey[p] = 0.299f * px[0] + 0.587f * px[1] + 0.114f * px[2];
+    }
+    double sum = 0;
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            float mean = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) mean += grey[std::size_t(y + dy) * w + x + dx];
+            const double r = grey[std::size_t(y) * w + x] - mean / 9.0f;
+            sum += r * r;
+        }
+    return sum / (double(w - 2) * (h - 2));
+}
+
 SequenceMetrics measure(const Sequence& seq, const std::string& metricName, double tolerance) {
-    const auto metric = makeMetric(metricName);
+    const auto metric = makeMetric(parseEnergy(metricName).metric);
     SequenceMetrics out;
     out.tolerance = tolerance;
     // The keyframe images are the frames flagged keyframe, in order.
@@ -65,7 +51,11 @@ SequenceMetrics measure(const Sequence& seq, const std::string& metricName, doub
     for (const Frame& f : seq.frames)
         if (f.keyframe) keys.push_back(&f.image);
     std::vector<std::unique_ptr<PreparedSource>> keySources;
-    for (const Image* k : keys) keySources.push_back(metric->prepareSource(*k, nullptr));
+    std::vector<double> keyGrain;
+    for (const Image* k : keys) {
+        keySources.push_back(metric->prepareSource(*k, nullptr));
+        keyGrain.push_back(grain(*k));
+    }
     auto score = [&](std::size_t key, const PreparedTarget& t) {
         return keySources[key]->scorable() ? metric->score(*keySources[key], t) : 0.0;
     };
@@ -90,9 +80,19 @@ SequenceMetrics measure(const Sequence& seq, const std::string& metricName, doub
         const std::size_t k1 = static_cast<std::size_t>(f.segment);
         m.s1 = score(k1, *target);
         m.s2 = k1 + 1 < keySources.size() ? score(k1 + 1, *target) : 0.0;
+        if (k1 + 1 < keys.size()) {
+            const double da = meanLabDifference(*keys[k1], f.image);
+            const double db = meanLabDifference(f.image, *keys[k1 + 1]);
+            m.progress = da + db > 0 ? da / (da + db) : f.alpha;
+        }
+        m.grain = grain(f.image);
         if (!f.keyframe) {
             errorSum += std::abs(m.s1 - m.target1) + std::abs(m.s2 - m.target2);
             errorCount += 2;
+            const double reference =
+                std::max(keyGrain[k1], keyGrain[std::min(k1 + 1, keys.size() - 1)]);
+            m.grainRatio = reference > 0 ? m.grain / reference : (m.grain > 0 ? 1e9 : 1.0);
+            out.maxGrainRatio = std::max(out.maxGrainRatio, m.grainRatio);
         }
         // Segment-wise monotonicity: S to the first keyframe never rises, to the second never
         // falls; each segment's comparison starts at its opening keyframe.
@@ -103,7 +103,12 @@ SequenceMetrics measure(const Sequence& seq, const std::string& metricName, doub
                 prevS2 = k1 + 1 < keySources.size() ? score(k1 + 1, *first) : 0.0;
                 prevSegment = f.segment;
             }
-            if (m.s1 > prevS1 + tolerance || m.s2 < prevS2 - tolerance) out.monotone = false;
+            if (m.s1 > prevS1 + tolerance || m.s2 < prevS2 - tolerance) {
+                out.monotone = false;
+                if (std::size_t(f.segment) >= out.segments.size())
+                    out.segments.resize(f.segment + 1);
+                out.segments[f.segment].monotone = false;
+            }
             prevS1 = m.s1;
             prevS2 = m.s2;
         }
@@ -117,6 +122,25 @@ SequenceMetrics measure(const Sequence& seq, const std::string& metricName, doub
         out.frames.push_back(m);
     }
     out.nonUniformity = coefficientOfVariation(changes);
+    // Per segment: the steps from its opening keyframe to its closing one.
+    std::size_t segments = keys.empty() ? 0 : keys.size() - 1;
+    out.segments.resize(std::max(segments, out.segments.size()));
+    for (std::size_t s = 0; s < segments; ++s) {
+        std::vector<double> steps;
+        double maxGrain = 0;
+        for (std::size_t j = 1; j < out.frames.size(); ++j) {
+            const FrameMetrics& f = out.frames[j];
+            if (f.segment != int(s) || f.step == 0) continue;
+            steps.push_back(f.labChange);
+            if (!f.keyframe) maxGrain = std::max(maxGrain, f.grainRatio);
+        }
+        SegmentMetrics& sm = out.segments[s];
+        sm.nonUniformity = coefficientOfVariation(steps);
+        double total = 0, largest = 0;
+        for (double d : steps) total += d, largest = std::max(largest, d);
+        sm.maxStepShare = total > 0 ? largest / total : 0.0;
+        sm.maxGrainRatio = maxGrain;
+    }
     out.meanTargetError = errorCount > 0 ? errorSum / errorCount : 0.0;
     return out;
 }
@@ -136,14 +160,25 @@ std::string metricsJson(const SequenceMetrics& m) {
                {"target_prev", f.target1},
                {"target_next", f.target2},
                {"lab_change", f.labChange},
-               {"contour_change", f.contourChange ? json(*f.contourChange) : json(nullptr)}};
+               {"contour_change", f.contourChange ? json(*f.contourChange) : json(nullptr)},
+               {"progress", f.progress},
+               {"grain", f.grain},
+               {"grain_ratio", f.grainRatio}};
         if (!f.note.empty()) j["note"] = f.note;
         frames.push_back(j);
     }
+    json segments = json::array();
+    for (const SegmentMetrics& s : m.segments)
+        segments.push_back({{"non_uniformity", s.nonUniformity},
+                            {"max_step_share", s.maxStepShare},
+                            {"max_grain_ratio", s.maxGrainRatio},
+                            {"monotone", s.monotone}});
     return json{{"non_uniformity", m.nonUniformity},
                 {"mean_target_error", m.meanTargetError},
                 {"monotone", m.monotone},
                 {"monotone_tolerance", m.tolerance},
+                {"max_grain_ratio", m.maxGrainRatio},
+                {"segments", segments},
                 {"frames", frames}}
                .dump(2) +
            "\n";

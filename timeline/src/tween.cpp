@@ -10,10 +10,12 @@
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/edit/edit.h"
+#include "tfs/edit/energy.h"
 #include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/pacing.h"
+#include "tfs/timeline/transport.h"
 
 namespace tfs::timeline {
 
@@ -52,7 +54,7 @@ std::string cacheKeyText(const Keyframe& p1, const Keyframe& p2, const Segment& 
     std::ostringstream k;
     k.precision(17);
     const OptimizerSettings& g = o.optimizer;
-    k << "tfstudio-tween-1\n"
+    k << "tfstudio-tween-2\n"
       << o.volumeKey << '\n'
       << serializeTransferFunction(p1.tf) << serializeTransferFunction(p2.tf)
       << cameraText(p1.camera.value_or(camera)) << ';' << cameraText(p2.camera.value_or(camera))
@@ -131,6 +133,15 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
         }
         return finish();
     }
+    if (segment.method == TweenMethod::OptimalTransport) {
+        for (int i = 1; i < n; ++i) {
+            Frame f = frameAt(i);
+            f.tf = transport(p1.tf, p2.tf, f.alpha);
+            f.image = tfs::render(volume, f.tf, f.camera, render);
+            out.inBetweens.push_back(std::move(f));
+        }
+        return finish();
+    }
 
     std::filesystem::path cacheFile;
     if (!options.cacheDir.empty()) {
@@ -165,7 +176,8 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
         }
     }
 
-    const auto metric = makeMetric(options.metric);
+    // Floors are the image metric's: what the image terms' targets are mapped onto.
+    const auto metric = makeMetric(parseEnergy(options.metric).metric);
     const Image k1 = tfs::render(volume, p1.tf, c1, render);
     const Image k2 = tfs::render(volume, p2.tf, c2, render);
     // floor_k: what keyframe k's similarity is already at with the other keyframe alone.

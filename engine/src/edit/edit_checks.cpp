@@ -47,21 +47,20 @@ void validateRequest(const EditRequest& req) {
     }
 }
 
-void reportReachability(const EditEnergy& energy, EditResult& result,
-                        const RenderSettings& render) {
+void reportReachability(const EditEnergy& energy, std::vector<TermReport>& reports,
+                        const std::vector<Image>& sourceImages, const RenderSettings& render) {
     const auto& metric = energy.metric();
     Image blank(render.width, render.height);
     for (std::size_t i = 0; i < blank.rgb.size(); ++i)
         blank.rgb[i] = static_cast<std::uint8_t>(std::lround(render.background[i % 3] * 255.0f));
     const auto blankTarget = metric.prepareTarget(blank);
     std::vector<std::unique_ptr<PreparedTarget>> images;
-    for (const auto& img : result.sourceImages) images.push_back(metric.prepareTarget(img));
+    for (const auto& img : sourceImages) images.push_back(metric.prepareTarget(img));
     const auto& terms = energy.terms();
     for (std::size_t i = 0; i < terms.size(); ++i) {
         const PreparedSource& src = energy.source(terms[i].source);
-        result.terms[i].floor = metric.score(src, *blankTarget);
-        for (const auto& target : images)
-            result.terms[i].cross.push_back(metric.score(src, *target));
+        reports[i].floor = metric.score(src, *blankTarget);
+        for (const auto& target : images) reports[i].cross.push_back(metric.score(src, *target));
     }
 }
 

@@ -11,6 +11,7 @@ void validateRequest(const EditRequest& request);
 
 /// Fills every term's floor (S of a blank background image) and cross-similarities (S of each
 /// term's source image against it).
-void reportReachability(const EditEnergy& energy, EditResult& result, const RenderSettings& render);
+void reportReachability(const EditEnergy& energy, std::vector<TermReport>& terms,
+                        const std::vector<Image>& sourceImages, const RenderSettings& render);
 
 }  // namespace tfs::edit_detail

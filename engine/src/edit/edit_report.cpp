@@ -12,16 +12,24 @@ std::string editReportJson(const EditRequest& request, const EditResult& r) {
     j["optimizer"] = r.optimizer;
     // One entry per source in request order: a delete's source reports its kept region, the
     // remove region is in "terms".
-    json similarities = json::array(), floors = json::array(), cross = json::array();
+    json similarities = json::array(), floors = json::array(), cross = json::array(),
+         shares = json::array();
     for (const auto& t : r.terms) {
         if (t.role == "remove") continue;
         similarities.push_back(t.similarity);
         floors.push_back(t.floor);
         cross.push_back(t.cross);
+        shares.push_back(t.visibilityShare >= 0 ? json(t.visibilityShare) : json(nullptr));
     }
     j["similarities"] = similarities;
     j["floors"] = floors;
     j["cross_similarities"] = cross;
+    j["visibility_shares"] = shares;
+    j["energy_parts"] = {{"image", r.imageEnergy},
+                         {"visibility", r.visibilityEnergy},
+                         {"smoothness", r.smoothness},
+                         {"coherence", r.coherence}};
+    j["notes"] = r.notes;
     json terms = json::array();
     for (const auto& t : r.terms)
         terms.push_back({{"operation", t.operation},
@@ -33,7 +41,10 @@ std::string editReportJson(const EditRequest& request, const EditResult& r) {
                          {"target", t.target},
                          {"similarity", t.similarity},
                          {"floor", t.floor},
-                         {"cross", t.cross}});
+                         {"cross", t.cross},
+                         {"presence", t.presence >= 0 ? json(t.presence) : json(nullptr)},
+                         {"visibility_share",
+                          t.visibilityShare >= 0 ? json(t.visibilityShare) : json(nullptr)}});
     j["terms"] = terms;
     j["generations"] = r.generations;
     j["evaluations"] = r.evaluations;
@@ -49,6 +60,13 @@ std::string editReportJson(const EditRequest& request, const EditResult& r) {
     j["linear_energy"] = r.linear.energy;
     j["linear_weights"] = r.linear.weights;
     j["linear_similarities"] = r.linear.similarity;
+    json linearShares = json::array();
+    for (std::size_t i = 0; i < r.linear.visibilityShares.size(); ++i)
+        if (r.terms[i].role != "remove")
+            linearShares.push_back(r.linear.visibilityShares[i] >= 0
+                                       ? json(r.linear.visibilityShares[i])
+                                       : json(nullptr));
+    j["linear_visibility_shares"] = linearShares;
     j["energy_below_linear"] = r.linear.energy - r.energy;
     const auto& s = request.optimizerSettings;
     j["settings"] = {{"population", s.population},

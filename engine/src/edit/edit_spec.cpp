@@ -7,6 +7,7 @@
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/edit/energy.h"
 #include "tfs/optimize/optimizer.h"
 #include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
@@ -238,7 +239,8 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
         throw InputError(what, std::string("wrong value type (") + e.what() + ")");
     }
     try {
-        (void)makeMetric(spec.request.metric, spec.request.metricOptions);
+        (void)parseEnergy(spec.request.metric);
+        validateOptions(spec.request.metricOptions);
         (void)makeOptimizer(spec.request.optimizer);
     } catch (const InputError& e) {
         throw InputError(what, e.what());

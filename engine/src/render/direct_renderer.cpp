@@ -4,13 +4,18 @@
 #include "render_internal.h"
 #include "tfs/core/error.h"
 #include "tfs/core/parallel.h"
+#include "tfs/render/visibility.h"
 
 namespace tfs {
 
 using namespace render_detail;
 
-Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
-             const RenderSettings& settings) {
+namespace {
+
+// `attribution` and `visible` are both null (a plain render) or both set.
+Image renderDirect(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
+                   const RenderSettings& settings, const VisibilityAttribution* attribution,
+                   VisibleWeights* visible) {
     const PreparedVolume::Impl& v = volume.impl();
     const RayGenerator rays(v, camera, settings);
     if (lut.rgba.size() != std::size_t(lut.domain.valueBins) * lut.domain.gradientBins)
@@ -22,6 +27,16 @@ Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
     const float stop = settings.earlyTermination;
     Image image(settings.width, settings.height);
     const auto tiles = makeTiles(settings.width, settings.height);
+    const int sources = attribution ? attribution->sources : 0;
+    const std::size_t stride = std::size_t(sources) + 1;
+    if (attribution) {
+        if (attribution->shares.size() != table.entries.size() * sources)
+            throw Error("render: the visibility attribution is for another LUT domain");
+        visible->width = settings.width;
+        visible->height = settings.height;
+        visible->sources = sources;
+        visible->values.assign(std::size_t(settings.width) * settings.height * stride, 0.0f);
+    }
 
     parallelFor(static_cast<int>(tiles.size()), settings.threads, [&](int t) {
         const Tile& tile = tiles[t];
@@ -46,6 +61,25 @@ Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
                         e0[0] + f * (e1[0] - e0[0]), e0[1] + f * (e1[1] - e0[1]),
                         e0[2] + f * (e1[2] - e0[2]), e0[3] + f * (e1[3] - e0[3])};
                     if (e[3] <= 0.0f) continue;
+                    if (attribution) {
+                        // The sample's weight on screen, split like its two bins' opacity.
+                        float* out =
+                            visible->values.data() + (std::size_t(y) * settings.width + x) * stride;
+                        const float* a0 = attribution->shares.data() +
+                                          (std::size_t(g) * dom.valueBins + b0) * sources;
+                        const float* a1 = attribution->shares.data() +
+                                          (std::size_t(g) * dom.valueBins + b1) * sources;
+                        // e[3] = w0 + w1: each bin's part of the sample's opacity.
+                        const float seen = 1.0f - acc.a;
+                        const float w0 = (1.0f - f) * e0[3] * seen, w1 = f * e1[3] * seen;
+                        float attributed = 0.0f;
+                        for (int q = 0; q < sources; ++q) {
+                            const float share = w0 * a0[q] + w1 * a1[q];
+                            out[q] += share;
+                            attributed += share;
+                        }
+                        out[sources] += (1.0f - acc.a) * e[3] - attributed;
+                    }
                     acc.add(e, shade(settings.shading, s, ray.towardEye, weak));
                 }
                 acc.writeTo(image.pixel(x, y), settings.background);
@@ -53,6 +87,19 @@ Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
         }
     });
     return image;
+}
+
+}  // namespace
+
+Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
+             const RenderSettings& settings) {
+    return renderDirect(volume, lut, camera, settings, nullptr, nullptr);
+}
+
+Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
+             const RenderSettings& settings, const VisibilityAttribution& attribution,
+             VisibleWeights& visible) {
+    return renderDirect(volume, lut, camera, settings, &attribution, &visible);
 }
 
 }  // namespace tfs

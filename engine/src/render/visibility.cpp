@@ -72,3 +72,45 @@ Lut restrictToVisible(const Lut& lut, const std::vector<double>& contribution, d
 }
 
 }  // namespace tfs
+
+namespace tfs {
+
+VisibilityAttribution makeAttribution(const std::vector<Lut>& sourceLuts) {
+    if (sourceLuts.empty()) throw Error("makeAttribution: no source LUTs");
+    const std::size_t cells = sourceLuts.front().rgba.size();
+    for (const Lut& l : sourceLuts)
+        if (l.rgba.size() != cells) throw Error("makeAttribution: LUTs on different domains");
+    VisibilityAttribution a;
+    a.sources = static_cast<int>(sourceLuts.size());
+    a.shares.assign(cells * a.sources, 0.0f);
+    for (std::size_t c = 0; c < cells; ++c) {
+        double total = 0;
+        for (const Lut& l : sourceLuts) total += l.rgba[c][3];
+        if (total <= 0) continue;
+        for (int k = 0; k < a.sources; ++k)
+            a.shares[c * a.sources + k] = static_cast<float>(sourceLuts[k].rgba[c][3] / total);
+    }
+    return a;
+}
+
+double VisibleWeights::sum(int k, const Mask* mask) const {
+    if (k < 0 || k > sources) throw Error("VisibleWeights::sum: no column " + std::to_string(k));
+    if (mask && (mask->width != width || mask->height != height))
+        throw Error("VisibleWeights::sum: mask size differs from the image's");
+    const std::size_t stride = std::size_t(sources) + 1, pixels = std::size_t(width) * height;
+    double s = 0;
+    for (std::size_t p = 0; p < pixels; ++p)
+        if (!mask || mask->values[p]) s += values[p * stride + k];
+    return s;
+}
+
+std::vector<double> VisibleWeights::shares(const Mask* mask) const {
+    std::vector<double> out(sources, 0.0);
+    double total = sum(sources, mask);
+    for (int k = 0; k < sources; ++k) total += out[k] = sum(k, mask);
+    if (total > 0)
+        for (double& s : out) s /= total;
+    return out;
+}
+
+}  // namespace tfs

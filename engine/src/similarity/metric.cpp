@@ -82,9 +82,12 @@ double SimilarityMetric::similarity(const Image& source, const Mask* mask,
     return score(*preparedSource, *preparedTarget);
 }
 
-std::vector<std::string> metricNames() { return {"contour", "contour-paper", "ssim", "hybrid"}; }
+std::vector<std::string> metricNames() {
+    return {"edge", "contour", "contour-paper", "ssim", "hybrid"};
+}
 
 std::unique_ptr<SimilarityMetric> makeMetric(std::string_view name, const MetricOptions& options) {
+    if (name == "edge") return makeEdgeMetric(options);
     if (name == "contour") return makeContourMetric(options, ContourVariant::Dilated);
     if (name == "contour-paper") return makeContourMetric(options, ContourVariant::Paper);
     if (name == "ssim") return makeSsimMetric(options);

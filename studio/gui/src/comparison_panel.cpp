@@ -11,6 +11,7 @@
 #include <QtConcurrent>
 
 #include "event_wait.h"
+#include "method_names.h"
 #include "qt_image.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
@@ -56,29 +57,32 @@ ComparisonPanel::ComparisonPanel(StudioModel* studio, TimelineModel* timeline, Q
     : QWidget(parent),
       studio_(studio),
       timeline_(timeline),
-      run_(new QPushButton(tr("Compare linear and similarity tweens"), this)),
+      run_(new QPushButton(tr("Compare linear, optimal-transport and similarity tweens"), this)),
       busy_(new QProgressBar(this)),
       summary_(new QLabel(this)),
-      linearView_(new ViewportWidget(this)),
-      similarityView_(new ViewportWidget(this)),
       scrub_(new QSlider(Qt::Horizontal, this)),
       changeChart_(makeChartView(tr("Change between frames (mean ΔE, CIELAB)"), this)),
       rampChart_(makeChartView(tr("Similarity to the first keyframe"), this)) {
     busy_->setRange(0, 1);
     busy_->setValue(0);
-    linearView_->setPlaceholder(tr("linear"));
-    similarityView_->setPlaceholder(tr("similarity"));
-    linearView_->setAttribute(Qt::WA_TransparentForMouseEvents);
-    similarityView_->setAttribute(Qt::WA_TransparentForMouseEvents);
     scrub_->setEnabled(false);
     summary_->setWordWrap(true);
     auto* grid = new QGridLayout;
-    grid->addWidget(new QLabel(tr("<b>Linear TF interpolation</b>"), this), 0, 0);
-    grid->addWidget(new QLabel(tr("<b>Similarity tweening</b>"), this), 0, 1);
-    grid->addWidget(linearView_, 1, 0);
-    grid->addWidget(similarityView_, 1, 1);
-    grid->addWidget(changeChart_, 2, 0);
-    grid->addWidget(rampChart_, 2, 1);
+    const int columns = int(kComparedMethods.size());
+    for (int c = 0; c < columns; ++c) {
+        const timeline::TweenMethod method = kComparedMethods[std::size_t(c)];
+        auto* view = new ViewportWidget(this);
+        view->setPlaceholder(methodName(method).toLower());
+        view->setAttribute(Qt::WA_TransparentForMouseEvents);
+        views_.push_back(view);
+        grid->addWidget(new QLabel(QString("<b>%1</b>").arg(methodTitle(method)), this), 0, c);
+        grid->addWidget(view, 1, c);
+    }
+    // The charts share the row below the columns, half of it each.
+    auto* charts = new QHBoxLayout;
+    charts->addWidget(changeChart_);
+    charts->addWidget(rampChart_);
+    grid->addLayout(charts, 2, 0, 1, columns);
     grid->setRowStretch(1, 3);
     grid->setRowStretch(2, 2);
     auto* top = new QHBoxLayout;
@@ -119,12 +123,14 @@ bool ComparisonPanel::compare() {
         auto result = std::make_shared<ComparisonResult>();
         QString error;
         try {
-            options.method = timeline::TweenMethod::Linear;
-            result->linear = timeline::tweenAnimation(*volume, animation, options);
-            options.method = timeline::TweenMethod::Similarity;
-            result->similarity = timeline::tweenAnimation(*volume, animation, options);
-            result->linearMetrics = timeline::measure(result->linear);
-            result->similarityMetrics = timeline::measure(result->similarity);
+            for (timeline::TweenMethod method : kComparedMethods) {
+                ComparisonRun run;
+                run.method = method;
+                options.method = method;
+                run.sequence = timeline::tweenAnimation(*volume, animation, options);
+                run.metrics = timeline::measure(run.sequence);
+                result->runs.push_back(std::move(run));
+            }
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }
@@ -155,22 +161,22 @@ void ComparisonPanel::showResult() {
     auto lab = [](const timeline::FrameMetrics& f) { return f.labChange; };
     auto s1 = [](const timeline::FrameMetrics& f) { return f.s1; };
     auto ideal = [](const timeline::FrameMetrics& f) { return f.ideal1; };
-    setSeries(changeChart_,
-              {series(tr("linear"), column(r.linearMetrics, lab)),
-               series(tr("similarity"), column(r.similarityMetrics, lab))},
-              tr("ΔE"));
-    setSeries(rampChart_,
-              {series(tr("linear"), column(r.linearMetrics, s1)),
-               series(tr("similarity"), column(r.similarityMetrics, s1)),
-               series(tr("ideal"), column(r.linearMetrics, ideal))},
-              tr("S"));
-    summary_->setText(tr("Non-uniformity (CV of ΔE, lower is smoother): linear %1, similarity %2. "
-                         "Mean |S - target|: linear %3, similarity %4.")
-                          .arg(r.linearMetrics.nonUniformity, 0, 'f', 3)
-                          .arg(r.similarityMetrics.nonUniformity, 0, 'f', 3)
-                          .arg(r.linearMetrics.meanTargetError, 0, 'f', 3)
-                          .arg(r.similarityMetrics.meanTargetError, 0, 'f', 3));
-    const int n = int(std::min(r.linear.frames.size(), r.similarity.frames.size()));
+    std::vector<QLineSeries*> change, ramps;
+    QStringList uniformity, targets;
+    int n = r.runs.empty() ? 0 : int(r.runs[0].sequence.frames.size());
+    for (const ComparisonRun& run : r.runs) {
+        const QString name = methodName(run.method).toLower();
+        change.push_back(series(name, column(run.metrics, lab)));
+        ramps.push_back(series(name, column(run.metrics, s1)));
+        uniformity << QString("%1 %2").arg(name).arg(run.metrics.nonUniformity, 0, 'f', 3);
+        targets << QString("%1 %2").arg(name).arg(run.metrics.meanTargetError, 0, 'f', 3);
+        n = std::min(n, int(run.sequence.frames.size()));
+    }
+    if (!r.runs.empty()) ramps.push_back(series(tr("ideal"), column(r.runs[0].metrics, ideal)));
+    setSeries(changeChart_, change, tr("ΔE"));
+    setSeries(rampChart_, ramps, tr("S"));
+    summary_->setText(tr("Non-uniformity (CV of ΔE, lower is smoother): %1. Mean |S - target|: %2.")
+                          .arg(uniformity.join(", "), targets.join(", ")));
     scrub_->setEnabled(n > 0);
     scrub_->setRange(0, std::max(0, n - 1));
     scrub_->setValue(n / 2);
@@ -178,12 +184,12 @@ void ComparisonPanel::showResult() {
 }
 
 void ComparisonPanel::showFrame(int index) {
-    if (!result_) return;
-    const auto& lin = result_->linear.frames;
-    const auto& sim = result_->similarity.frames;
-    if (index < 0 || index >= int(lin.size()) || index >= int(sim.size())) return;
-    linearView_->setImage(toQImage(lin[index].image));
-    similarityView_->setImage(toQImage(sim[index].image));
+    if (!result_ || index < 0) return;
+    const auto& runs = result_->runs;
+    for (std::size_t c = 0; c < runs.size() && c < views_.size(); ++c) {
+        const auto& frames = runs[c].sequence.frames;
+        if (index < int(frames.size())) views_[c]->setImage(toQImage(frames[index].image));
+    }
 }
 
 }  // namespace tfs::gui

@@ -1,8 +1,9 @@
 #pragma once
-// The comparison view: the timeline's keyframes tweened by linear TF interpolation and by
-// similarity side by side, with their smoothness curves (frame-to-frame change in CIELAB and
-// the similarity to the first keyframe against its ideal ramp) in Qt Charts.
+// The comparison view: the timeline's keyframes tweened by linear TF interpolation, by optimal
+// transport and by similarity side by side, with their smoothness curves (frame-to-frame change
+// in CIELAB and the similarity to the first keyframe against its ideal ramp) in Qt Charts.
 #include <QWidget>
+#include <array>
 #include <memory>
 
 #include "tfs/timeline/sequence_metrics.h"
@@ -19,9 +20,19 @@ class StudioModel;
 class TimelineModel;
 class ViewportWidget;
 
+/// The methods compared, in column order.
+inline constexpr std::array<timeline::TweenMethod, 3> kComparedMethods{
+    timeline::TweenMethod::Linear, timeline::TweenMethod::OptimalTransport,
+    timeline::TweenMethod::Similarity};
+
+struct ComparisonRun {
+    timeline::TweenMethod method = timeline::TweenMethod::Linear;
+    timeline::Sequence sequence;
+    timeline::SequenceMetrics metrics;
+};
+
 struct ComparisonResult {
-    timeline::Sequence linear, similarity;
-    timeline::SequenceMetrics linearMetrics, similarityMetrics;
+    std::vector<ComparisonRun> runs;  ///< one per kComparedMethods entry, in that order
 };
 
 class ComparisonPanel : public QWidget {
@@ -30,11 +41,12 @@ class ComparisonPanel : public QWidget {
     ComparisonPanel(StudioModel* studio, TimelineModel* timeline, QWidget* parent = nullptr);
     ~ComparisonPanel() override;
 
-    /// Tweens both ways on a worker thread; false when it cannot start.
+    /// Tweens every way on a worker thread; false when it cannot start.
     bool compare();
     [[nodiscard]] bool running() const { return running_; }
     [[nodiscard]] const ComparisonResult* result() const { return result_.get(); }
     [[nodiscard]] QSlider* scrubber() const { return scrub_; }
+    [[nodiscard]] const std::vector<ViewportWidget*>& views() const { return views_; }
 
   private:
     void showResult();
@@ -45,8 +57,7 @@ class ComparisonPanel : public QWidget {
     QPushButton* run_;
     QProgressBar* busy_;
     QLabel* summary_;
-    ViewportWidget* linearView_;
-    ViewportWidget* similarityView_;
+    std::vector<ViewportWidget*> views_;  ///< one per kComparedMethods entry
     QSlider* scrub_;
     QChartView* changeChart_;
     QChartView* rampChart_;

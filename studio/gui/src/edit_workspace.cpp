@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <map>
 
 #include "edit_runner.h"
 #include "qt_image.h"
@@ -262,7 +263,9 @@ void EditWorkspace::runEdit() {
         generations_->setValue(model_->editSettings().generations);
     }
     try {
-        EditRequest request = model_->buildRequest();
+        runningSlots_.clear();
+        for (SourceSlotWidget* w : slots_) w->showResult({});
+        EditRequest request = model_->buildRequest(&runningSlots_);
         QStringList ops;
         for (const EditOperation& op : request.operations) ops << toString(op.op);
         runningOps_ = ops.join('+');
@@ -283,6 +286,22 @@ void EditWorkspace::onFinished(std::shared_ptr<const EditResult> result) {
                          .arg(result->linear.energy, 0, 'f', 4)
                          .arg(result->generations)
                          .arg(result->seconds, 0, 'f', 1));
+    // Per source: S and, for fuse and blend, its share of what reaches the screen (energy.h).
+    std::map<int, QStringList> lines;
+    for (const TermReport& t : result->terms) {
+        if (t.operation >= runningSlots_.size() || t.source >= runningSlots_[t.operation].size())
+            continue;
+        QString line = t.role == "remove" ? tr("removed: S %1").arg(t.similarity, 0, 'f', 2)
+                       : t.role == "keep" ? tr("kept: S %1").arg(t.similarity, 0, 'f', 2)
+                                          : tr("S %1").arg(t.similarity, 0, 'f', 2);
+        if (t.visibilityShare >= 0)
+            line += tr(", %1 % on screen").arg(100.0 * t.visibilityShare, 0, 'f', 0);
+        if (t.role == "alpha" && t.presence >= 0)
+            line += tr(", %1 % this image").arg(100.0 * t.presence, 0, 'f', 0);
+        lines[runningSlots_[t.operation][t.source]] << line;
+    }
+    for (const auto& [slot, text] : lines)
+        if (slot < int(slots_.size())) slots_[slot]->showResult(text.join(QStringLiteral("; ")));
     model_->changeTargetTf(result->tf, tr("Edit (%1)").arg(runningOps_));
 }
 

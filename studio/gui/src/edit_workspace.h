@@ -67,7 +67,8 @@ class EditWorkspace : public QWidget {
     QSpinBox* size_;
     QSpinBox* generations_;
     QImage preview_;
-    QString runningOps_;  ///< "fuse+delete": names the undo step
+    QString runningOps_;                          ///< "fuse+delete": names the undo step
+    std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot
 };
 
 }  // namespace tfs::gui

@@ -182,6 +182,8 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
         !waitUntil([&] { return !window.comparisonPanel()->running(); }, 300000) ||
         !window.comparisonPanel()->result())
         return fail("the comparison did not finish");
+    if (window.comparisonPanel()->result()->runs.size() != kComparedMethods.size())
+        return fail("the comparison did not run every method");
     if (!save(window, dir, "compare.png")) return false;
 
     window.tabs()->setCurrentIndex(0);

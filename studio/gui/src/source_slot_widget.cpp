@@ -26,7 +26,8 @@ SourceSlotWidget::SourceSlotWidget(StudioModel* model, int index, QWidget* paren
       tool_(new QComboBox(this)),
       op_(new QComboBox(this)),
       vote_(new QSlider(Qt::Horizontal, this)),
-      voteLabel_(new QLabel(this)) {
+      voteLabel_(new QLabel(this)),
+      result_(new QLabel(this)) {
     setFrameShape(QFrame::StyledPanel);
     setObjectName(QStringLiteral("source%1").arg(index));
     auto* remove = new QToolButton(this);
@@ -60,6 +61,12 @@ SourceSlotWidget::SourceSlotWidget(StudioModel* model, int index, QWidget* paren
     layout->addWidget(canvas_, 1);
     layout->addLayout(tools);
     layout->addLayout(votes);
+    result_->setObjectName(QStringLiteral("result"));
+    result_->setToolTip(
+        tr("After an edit: S, how similar the result is to this source, and the share of what "
+           "reaches the screen that this source's TF classifies (blend: how far along)"));
+    result_->hide();
+    layout->addWidget(result_);
 
     connect(remove, &QToolButton::clicked, this, [this] { model_->removeSource(index_); });
     connect(clear, &QToolButton::clicked, this, [this] {
@@ -140,6 +147,11 @@ void SourceSlotWidget::onScissorsClose() {
     }
     scissors_.reset();
     canvas_->setPath({}, {});
+}
+
+void SourceSlotWidget::showResult(const QString& text) {
+    result_->setText(text);
+    result_->setVisible(!text.isEmpty());
 }
 
 void SourceSlotWidget::refresh() {

@@ -31,6 +31,10 @@ class SourceSlotWidget : public QFrame {
     [[nodiscard]] SelectionCanvas* canvas() const { return canvas_; }
     [[nodiscard]] QSlider* voteSlider() const { return vote_; }
     [[nodiscard]] QComboBox* opBox() const { return op_; }
+    /// What the last edit measured for this source (similarity, share of the screen); empty
+    /// hides the line.
+    void showResult(const QString& text);
+    [[nodiscard]] QLabel* resultLabel() const { return result_; }
 
   private:
     void onRectangle(const QRect& rect, Qt::KeyboardModifiers modifiers);
@@ -49,6 +53,7 @@ class SourceSlotWidget : public QFrame {
     QComboBox* op_;
     QSlider* vote_;
     QLabel* voteLabel_;
+    QLabel* result_;
     Mask foreground_, background_;  ///< lazy-snapping strokes so far
     std::unique_ptr<IntelligentScissors> scissors_;
     const Image* scissorsImage_ = nullptr;  ///< the image scissors_ was made for

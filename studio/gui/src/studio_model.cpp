@@ -174,7 +174,7 @@ void StudioModel::clearThumbnails() {
     emit historyChanged();
 }
 
-EditRequest StudioModel::buildRequest() const {
+EditRequest StudioModel::buildRequest(std::vector<std::vector<int>>* slotIndices) const {
     if (!volume_) throw InputError("no volume is open");
     EditRequest request;
     request.camera = camera_;
@@ -187,8 +187,11 @@ EditRequest StudioModel::buildRequest() const {
     for (EditOp op : {EditOp::Fuse, EditOp::Blend, EditOp::Delete}) {
         EditOperation operation;
         operation.op = op;
-        for (const SourceSlot& slot : sources_) {
+        std::vector<int> used;
+        for (int i = 0; i < int(sources_.size()); ++i) {
+            const SourceSlot& slot = sources_[i];
             if (slot.op != op || (op != EditOp::Blend && !slot.mask)) continue;
+            used.push_back(i);
             EditSource source;
             source.label = slot.label.toStdString();
             source.tf = slot.tf;
@@ -197,7 +200,9 @@ EditRequest StudioModel::buildRequest() const {
             source.camera = slot.maskCamera;
             operation.sources.push_back(std::move(source));
         }
-        if (!operation.sources.empty()) request.operations.push_back(std::move(operation));
+        if (operation.sources.empty()) continue;
+        request.operations.push_back(std::move(operation));
+        if (slotIndices) slotIndices->push_back(std::move(used));
     }
     if (request.operations.empty())
         throw InputError("select a region on at least one source (rectangle tool) first");

@@ -39,7 +39,7 @@ struct EditSettings {
     int generations = 40;
     int population = 40;
     std::uint64_t seed = 1;
-    std::string metric = "contour";
+    std::string metric = "edge+visibility+smooth";  ///< the energy (tfs/edit/energy.h)
 };
 
 class StudioModel : public QObject {
@@ -85,9 +85,12 @@ class StudioModel : public QObject {
     EditSettings& editSettings() { return settings_; }
     /// Changes the edit size: the source images are re-rendered and their masks dropped.
     void setEditSize(int size);
-    /// The edit request of the current slots (those with a mask; a blend needs exactly two).
-    /// Throws InputError when no source is selected or the volume is missing.
-    [[nodiscard]] EditRequest buildRequest() const;
+    /// The edit request of the current slots (those with a mask; a blend needs exactly two);
+    /// `slotIndices`, when given, receives for every operation and source of the request the
+    /// index of the slot it came from. Throws InputError when no source is selected or the
+    /// volume is missing.
+    [[nodiscard]] EditRequest buildRequest(
+        std::vector<std::vector<int>>* slotIndices = nullptr) const;
 
     QUndoStack* undoStack() { return &undo_; }
 

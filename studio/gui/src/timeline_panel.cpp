@@ -21,6 +21,7 @@
 
 #include "async_renderer.h"
 #include "duration_ruler.h"
+#include "method_names.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
 #include "tfs/timeline/lod.h"
@@ -364,15 +365,17 @@ void TimelinePanel::rebuildSegments() {
     for (int i = 0; i < int(segments.size()); ++i) {
         table_->setItem(i, 0, new QTableWidgetItem(tr("%1 → %2").arg(i + 1).arg(i + 2)));
         auto* method = new QComboBox(table_);
-        method->addItems({tr("linear"), tr("similarity")});
-        method->setCurrentIndex(segments[i].method == timeline::TweenMethod::Linear ? 0 : 1);
+        // The item data is the method, so the order of the items is free.
+        for (auto m : {timeline::TweenMethod::Linear, timeline::TweenMethod::OptimalTransport,
+                       timeline::TweenMethod::Similarity})
+            method->addItem(methodName(m), static_cast<int>(m));
+        method->setCurrentIndex(method->findData(static_cast<int>(segments[i].method)));
         auto* frames = new QSpinBox(table_);
         frames->setRange(1, 500);
         frames->setValue(segments[i].frames);
         auto apply = [this, i, method, frames] {
             timeline::Segment s = timeline_->segments()[i];
-            s.method = method->currentIndex() == 0 ? timeline::TweenMethod::Linear
-                                                   : timeline::TweenMethod::Similarity;
+            s.method = static_cast<timeline::TweenMethod>(method->currentData().toInt());
             s.frames = frames->value();
             timeline_->setSegment(i, s);
         };

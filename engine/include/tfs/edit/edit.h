@@ -39,7 +39,8 @@ struct EditRequest {
     std::vector<EditOperation> operations;
     Camera camera;          ///< the common target view
     RenderSettings render;  ///< the optimisation image (the paper uses 256 x 256)
-    std::string metric = "contour";
+    /// The energy (energy.h): an image metric, optionally "+visibility" and "+smooth".
+    std::string metric = "edge+visibility+smooth";
     MetricOptions metricOptions;
     std::string optimizer = "ga";
     OptimizerSettings optimizerSettings;
@@ -61,21 +62,28 @@ struct TermReport {
     double coefficient = 0, target = 0, similarity = 0;
     double floor = 0;           ///< S of a blank (background) image
     std::vector<double> cross;  ///< S of every term's source image against this one
+    /// The visibility term's presence P (energy.h), -1 when the term has no visibility side.
+    double presence = -1;
+    /// Share of the composited opacity that the term's source TF classifies (visibility.h),
+    /// inside its mask or, without one, where its own image shows it; -1 for delete terms.
+    double visibilityShare = -1;
 };
 
 struct LinearBaseline {
     std::vector<double> weights;  ///< one per distinct source TF, in request order
     double energy = 0;
-    std::vector<double> similarity;  ///< per term
+    std::vector<double> similarity;        ///< per term
+    std::vector<double> visibilityShares;  ///< per term, as TermReport::visibilityShare
     TransferFunction tf;
     Image image;
 };
 
 struct EditResult {
     TransferFunction tf;
-    double coherence = 0;  ///< the coherence term's share of `energy` (0 when off)
-    Image image;           ///< at the optimisation size
+    Image image;  ///< at the optimisation size
     double energy = 0;
+    /// The parts of `energy`: image terms, visibility term, roughness prior, coherence term.
+    double imageEnergy = 0, visibilityEnergy = 0, smoothness = 0, coherence = 0;
     std::vector<TermReport> terms;
     LinearBaseline linear;
     std::vector<Image> sourceImages;  ///< per term source, from the target camera
@@ -89,11 +97,13 @@ struct EditResult {
     std::string stopReason;
     std::size_t genomeSize = 0;
     std::size_t cachedSamples = 0;
+    std::vector<std::string> notes;  ///< limitations met (EditProblem::notes)
 };
 
 /// Runs the edit. Throws InputError for bad requests (a vote or alpha outside [0, 1], a blend
 /// without exactly two sources, a delete without a region, a mask of the wrong size or empty, a
-/// source with no edges inside its mask), Cancelled when onProgress returns false.
+/// source the metric cannot score inside its mask, an unknown energy), Cancelled when onProgress
+/// returns false.
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
                    const ProgressCallback& onProgress = {});
 

@@ -26,6 +26,13 @@ class RayCache {
     /// `threads` = 0 uses the settings' thread count; 1 renders on the calling thread (what
     /// parallel callers such as the optimizer want).
     [[nodiscard]] Image render(const Lut& lut, int threads = 0) const;
+    /// As above, also filling `visible` with what each source of `attribution` puts on screen
+    /// (visibility.h); `attribution` must be on the cache's domain (throws Error otherwise) and
+    /// have at most kMaxVisibilitySources sources.
+    [[nodiscard]] Image render(const Lut& lut, int threads,
+                               const VisibilityAttribution& attribution,
+                               VisibleWeights& visible) const;
+    static constexpr int kMaxVisibilitySources = 8;
     /// Builds the LUT from a TF on the cache's domain, then renders.
     [[nodiscard]] Image render(const TransferFunction& tf, int threads = 0) const;
 

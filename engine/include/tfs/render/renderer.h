@@ -65,6 +65,15 @@ class PreparedVolume {
 Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
              const RenderSettings& settings);
 
+struct VisibilityAttribution;
+struct VisibleWeights;
+
+/// As above, also filling `visible` with what each source of `attribution` puts on screen
+/// (visibility.h). Throws as above, and Error when the attribution is for another domain.
+Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
+             const RenderSettings& settings, const VisibilityAttribution& attribution,
+             VisibleWeights& visible);
+
 /// Convenience: builds the LUT on the volume's domain and renders.
 Image render(const PreparedVolume& volume, const TransferFunction& tf, const Camera& camera,
              const RenderSettings& settings);

@@ -1,6 +1,9 @@
 #pragma once
-// Which classification cells make what a viewer sees: used to carry a feature selected on one
-// view into another (paper 4.6: selected features are re-rendered from the common camera).
+// What reaches the screen, in object space (after Correa & Ma's visibility histograms): which
+// classification cells make what a viewer sees, used to carry a feature selected on one view into
+// another (paper 4.6), and how much of the composited opacity each source TF of an edit
+// contributes, used by the edit energy's visibility term and reported as visibility shares.
+#include <cstddef>
 #include <vector>
 
 #include "tfs/core/image.h"
@@ -21,5 +24,33 @@ std::vector<double> visibleContribution(const PreparedVolume& volume, const Lut&
 /// transparent.
 Lut restrictToVisible(const Lut& lut, const std::vector<double>& contribution, double share = 0.02,
                       int spread = 8);
+
+/// How each cell's composited opacity is split among an edit's source TFs: in proportion to
+/// their opacities there (a cell one source alone classifies is all its own, a cell no source
+/// classifies belongs to none).
+struct VisibilityAttribution {
+    int sources = 0;
+    std::vector<float> shares;  ///< cell * sources + k
+
+    [[nodiscard]] bool empty() const { return sources == 0; }
+};
+
+/// Throws Error when there are no LUTs or they lie on different domains.
+VisibilityAttribution makeAttribution(const std::vector<Lut>& sourceLuts);
+
+/// Per pixel, what each source's samples put on screen: the sum over the pixel's composited
+/// samples of (1 - accumulated opacity) * opacity * the source's attribution, and in the last
+/// column what no source classifies. The columns of a pixel sum to its composited opacity.
+struct VisibleWeights {
+    int width = 0, height = 0, sources = 0;
+    std::vector<float> values;  ///< (y * width + x) * (sources + 1) + k
+
+    /// Sum of column k (sources = the unattributed column) over the mask's pixels (all when
+    /// null). Throws Error for a k out of range or a mask of another size.
+    [[nodiscard]] double sum(int k, const Mask* mask = nullptr) const;
+    /// Per source, its share of the composited opacity inside the mask (0 where nothing is
+    /// visible). Throws as sum().
+    [[nodiscard]] std::vector<double> shares(const Mask* mask = nullptr) const;
+};
 
 }  // namespace tfs

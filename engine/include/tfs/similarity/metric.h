@@ -4,7 +4,9 @@
 // sources, so each side is prepared once: prepareSource() per source, prepareTarget() per target
 // (shareable by every source of the same size), then score() is a cheap pass over the two.
 // The variants live in metrics.h and are chosen by name through makeMetric().
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -14,6 +16,8 @@
 #include "tfs/core/image.h"
 
 namespace tfs {
+
+using Rgb8 = std::array<std::uint8_t, 3>;
 
 struct MetricOptions {
     /// contour-paper: a source edge pixel matches when |K - K'| < threshold (8-bit blurred edges).
@@ -25,6 +29,9 @@ struct MetricOptions {
     double cannyHigh = 150.0;
     /// hybrid: weight of the contour term; the intensity term gets 1 - edgeWeight.
     double edgeWeight = 0.5;
+    /// edge: the render background, what the appearance term measures a source's contrast
+    /// against (a blank image scores 0).
+    Rgb8 background{0, 0, 0};
 };
 
 /// Throws InputError naming the bad field (threshold outside (0, 255], even or negative window,
@@ -128,7 +135,7 @@ class SimilarityMetric {
     }
 };
 
-/// The metric names makeMetric() knows, the default ("contour") first.
+/// The metric names makeMetric() knows, the default ("edge") first.
 std::vector<std::string> metricNames();
 
 /// Throws InputError for an unknown name (listing the known ones) or invalid options.

@@ -12,8 +12,6 @@
 
 namespace tfs {
 
-using Rgb8 = std::array<std::uint8_t, 3>;
-
 /// S of a width x height image filled with `background` against the source.
 /// Throws what SimilarityMetric::score throws (InputError for an unscorable source or a size
 /// other than the source's).

@@ -18,11 +18,12 @@ void replaceRun(Animation& animation, int first, int last, Keyframe merged);
 /// Throws InputError from the edit.
 Keyframe fuseKeyframes(const PreparedVolume& volume, const Animation& animation,
                        const LodMerge& merge, const OptimizerSettings& optimizer,
-                       const std::string& metric = "contour");
+                       const std::string& metric = "edge+visibility+smooth");
 
 /// Applies every merge of animation.lod (last first, so earlier indices stay valid) and clears
 /// the list. Throws InputError (validate(), the edits).
 void applyLod(Animation& animation, const PreparedVolume& volume,
-              const OptimizerSettings& optimizer, const std::string& metric = "contour");
+              const OptimizerSettings& optimizer,
+              const std::string& metric = "edge+visibility+smooth");
 
 }  // namespace tfs::timeline

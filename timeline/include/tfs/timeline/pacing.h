@@ -30,15 +30,18 @@ std::vector<double> equalChangePositions(const std::vector<double>& positions,
                                          const std::vector<double>& steps,
                                          const std::vector<double>& fractions);
 
-/// A segment's path in TF space: TFs at ascending knot positions in [0, 1] (linear tween: the two
-/// keyframes at 0 and 1; similarity tween: the keyframes and the solved in-betweens at their
-/// alphas), interpolated linearly between knots; the camera moves along the orbit c1 -> c2.
+/// A segment's path in TF space: TFs at ascending knot positions in [0, 1] (linear and
+/// optimal-transport tweens: the two keyframes at 0 and 1; similarity tween: the keyframes and the
+/// solved in-betweens at their alphas), interpolated between knots linearly, or by optimal
+/// transport (transport.h) when `transport` is set; the camera moves along the orbit c1 -> c2.
 struct TweenPath {
     std::vector<double> knots;
     std::vector<TransferFunction> tfs;
     Camera c1, c2;
+    bool transport = false;
 };
-/// The TF at position u (clamped to [0, 1]).
+/// The TF at position u (clamped to [0, 1]). Throws Error when knots and TFs differ in number,
+/// InputError when neighbouring knots mix 1D and 2D TFs.
 TransferFunction tfAt(const TweenPath& path, double u);
 
 struct PacingOptions {

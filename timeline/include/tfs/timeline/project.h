@@ -16,7 +16,9 @@ namespace tfs::timeline {
 inline constexpr int kProjectVersion = 1;
 
 enum class Role { Context, Focus };
-enum class TweenMethod { Linear, Similarity };
+/// Linear TF interpolation, optimal transport of the opacity mass (transport.h, file name "ot"),
+/// or blend edits solved by similarity (tween.h).
+enum class TweenMethod { Linear, Similarity, OptimalTransport };
 enum class Easing { Linear, Smoothstep, EaseIn, EaseOut };
 /// How in-betweens are timed: at their alphas, or re-timed to equal image change (pacing.h).
 enum class Pace { Alpha, Even };

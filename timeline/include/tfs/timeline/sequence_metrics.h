@@ -8,18 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "tfs/core/color.h"
 #include "tfs/core/image.h"
 #include "tfs/timeline/plot.h"
 #include "tfs/timeline/tween.h"
 
 namespace tfs::timeline {
 
-/// sRGB (8-bit, D65) to CIELAB.
-std::array<double, 3> srgbToLab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
-/// Mean CIE76 delta E over the pixels. Throws Error when the sizes differ.
-double meanLabDifference(const Image& a, const Image& b);
+// CIELAB lives in the engine (tfs/core/color.h): the blend energy measures progress in it too.
+using tfs::meanLabDifference;
+using tfs::srgbToLab;
 /// Coefficient of variation (population stddev / mean); 0 for fewer than 2 values or mean 0.
 double coefficientOfVariation(const std::vector<double>& values);
+
+/// Grain: the mean squared difference between the grey image and its 3 x 3 mean, the energy of
+/// the finest detail, where a grainy TF (opacity oscillating along the value axis) shows as
+/// speckle. Grey levels squared.
+double grain(const Image& image);
 
 struct FrameMetrics {
     int segment = 0, step = 0, steps = 1;
@@ -29,7 +34,20 @@ struct FrameMetrics {
     double target1 = 1, target2 = 0;      ///< what the frame aimed at
     double labChange = 0;                 ///< mean delta E from the previous frame (0 for frame 0)
     std::optional<double> contourChange;  ///< 1 - S(previous, this); empty when edge-free
+    /// How far along the segment the frame lies on screen: dA / (dA + dB), d the mean delta E to
+    /// the segment's first and second keyframe.
+    double progress = 0;
+    double grain = 0;       ///< grain(image)
+    double grainRatio = 0;  ///< grain / the larger of the segment's keyframes' grain
     std::string note;
+};
+
+/// One segment's smoothness: what issue 11 asks of a tween.
+struct SegmentMetrics {
+    double nonUniformity = 0;  ///< CV of the segment's labChange steps
+    double maxStepShare = 0;   ///< the largest step's share of the segment's total change
+    double maxGrainRatio = 0;  ///< over the in-betweens (limit 1.2)
+    bool monotone = true;
 };
 
 struct SequenceMetrics {
@@ -38,10 +56,13 @@ struct SequenceMetrics {
     double meanTargetError = 0;  ///< mean |S - target| over the in-betweens, both keyframes
     bool monotone = true;        ///< within `tolerance` in every segment
     double tolerance = 0.02;
+    std::vector<SegmentMetrics> segments;
+    double maxGrainRatio = 0;  ///< over every in-between
 };
 
-/// Measures a sequence made by tweenAnimation. Throws InputError for an unknown metric.
-SequenceMetrics measure(const Sequence& sequence, const std::string& metric = "contour",
+/// Measures a sequence made by tweenAnimation; `metric` is an energy (tfs/edit/energy.h) or a
+/// metric name, S is its image metric's. Throws InputError for an unknown name.
+SequenceMetrics measure(const Sequence& sequence, const std::string& metric = "edge",
                         double tolerance = 0.02);
 
 /// JSON text of the metrics (see docs/timeline.md).

@@ -17,8 +17,8 @@
 namespace tfs::timeline {
 
 struct TweenOptions {
-    std::string metric = "contour";
-    OptimizerSettings optimizer;  ///< per in-between frame
+    std::string metric = "edge+visibility+smooth";  ///< the energy (tfs/edit/energy.h)
+    OptimizerSettings optimizer;                    ///< per in-between frame
     /// Target S_k = floor_k + a_k (1 - floor_k), floor_k = S of the other keyframe against k;
     /// false = the paper's literal targets S_k = a_k.
     bool mapTargets = true;
