@@ -4,7 +4,7 @@
 #   ./tfs.sh demo    a presentation video and a comparison video of the sample CT head (the main job)
 #   ./tfs.sh test    build and run every test
 #   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
-#   ./tfs.sh experiments  the fusion experiments behind docs/editing-results.md
+#   ./tfs.sh experiments  the edits and the metric check behind docs/editing-results.md, metric-check.md
 #   ./tfs.sh build | deps | samples
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -92,7 +92,7 @@ demo() {
     local project=$ROOT/samples/projects/ct-presentation.json
     # The similarity tweens are solved once, by compare; export takes them from its cache.
     log "tweening skin -> bone -> skull under translucent skin: linearly, by optimal transport and by similarity"
-    log "  (a genetic search per in-between: ~3 min on 2 cores; cached for the next run)"
+    log "  (a genetic search per in-between: ~2 min on 2 cores; cached for the next run)"
     "$cli" compare "$project" -o "$out/compare"
     # Even pacing re-times the solved in-betweens to equal image change (renders only).
     log "the focus+context presentation video (512 px, captions, fisheye on the bone, even pacing)"
@@ -107,26 +107,32 @@ demo() {
         --size 512 -o "$out/mri-skin.png"
     "$cli" render "$ROOT/samples/data/mri-brain.nii.gz" --tf "$ROOT/samples/tf/mri-brain.json" \
         --azimuth 240 --elevation 60 --size 512 -o "$out/mri-brain.png"
-    log "fusing skin and bone by editing images (paper Fig. 1): a genetic search, ~10 s"
+    log "fusing skin and bone with votes 1/1 by editing images (paper Fig. 1): a genetic search, ~6 s"
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear
     log "done: the presentation video $out/presentation.mp4"
     log "  the comparison video $out/compare/comparison.mp4 (linear, optimal transport, similarity),"
     log "  its plots $out/compare/change.png and $out/compare/{linear,ot,similarity}/similarity.png"
     log "  images in $out; the fused TF and its report in $out/fuse-skin-bone"
-    log "  (comparison.png: sources, best linear TF combination, edit result)"
+    log "  (comparison.png: sources, best linear TF combination, edit result: translucent skin"
+    log "  over the skull; report.json's visibility_shares: each source's share of the screen)"
 }
 
-# The fusion experiments behind docs/editing-results.md: two vote settings x two metrics.
+# The experiments behind docs/editing-results.md and docs/metric-check.md: the sample edits
+# under the default energy and the paper's contour metrics, and the metric validity suite under
+# every energy (its labelled candidate images in out/experiments/metric-check).
 experiments() {
     local out=$ROOT/out/experiments cli=$BUILD/studio/tfstudio-cli
     mkdir -p "$out"
-    for spec in ct-fuse-skin-bone ct-fuse-skin-bone-73; do
-        for metric in contour contour-paper; do
+    for spec in ct-fuse-skin-bone ct-fuse-skin-bone-73 ct-delete-skin-lazy ct-fuse-scissors \
+        ct-blend-skin-bone; do
+        for metric in edge+visibility contour contour-paper; do
             "$cli" edit "$ROOT/samples/edits/$spec.json" --metric "$metric" --compare-linear -q \
                 -o "$out/$spec-$metric"
         done
     done
+    "$cli" metric-check "$ROOT/samples/validity/suite.json" --json "$out/metric-check.json" \
+        --images "$out/metric-check" | tee "$out/metric-check.txt"
 }
 
 run_tests() {

@@ -24,3 +24,9 @@ vtk_module_autoinit(TARGETS tfs-bench-render MODULES
 add_executable(tfs-bench-encode encode_bench.cpp)
 target_link_libraries(tfs-bench-encode PRIVATE tfs_export tfs_io tfs_render tfs_tf tfs_core
     CLI11::CLI11)
+
+# What one energy evaluation costs, per energy (docs/benchmarks.md, Energy).
+find_package(benchmark REQUIRED)
+add_executable(tfs-bench-energy energy_bench.cpp)
+target_link_libraries(tfs-bench-energy PRIVATE tfs_edit tfs_io tfs_render tfs_tf tfs_core
+    benchmark::benchmark)

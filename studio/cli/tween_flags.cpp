@@ -10,7 +10,8 @@ void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
     sub.add_option("--seed", c.seed, "GA seed (default 1)");
     sub.add_option("--generations", c.generations, "GA generations per frame (default 100)");
     sub.add_option("--population", c.population, "GA population (default 50)");
-    sub.add_option("--coherence", c.coherence, "Pull towards the previous frame's TF (0.5)");
+    sub.add_option("--coherence", c.coherence,
+                   "Pull towards the previous frame's TF (default 0: off)");
     sub.add_flag("--no-warm-start", c.noWarmStart, "Do not seed a frame with the previous TF");
     sub.add_flag("--literal-targets", c.literalTargets,
                  "Aim at S = alpha (the paper) instead of the reachable range");

@@ -75,7 +75,7 @@ TEST_F(EditTest, WritesTargetAndReport) {
         EXPECT_GE(s.get<double>(), 0.0);
         EXPECT_LE(s.get<double>(), 1.0);
     }
-    EXPECT_EQ(report["metric"], "edge+visibility+smooth");
+    EXPECT_EQ(report["metric"], "edge+visibility");
     // Per source, its share of what reaches the screen; the energy's parts add up.
     ASSERT_EQ(report["visibility_shares"].size(), 2u);
     for (const auto& s : report["visibility_shares"]) {

@@ -245,7 +245,7 @@ TEST_F(EditTest, BadVotesAndMasksAreRejected) {
 TEST_F(EditTest, SourceTheMetricCannotScoreInItsMaskIsAnError) {
     // An empty corner: blank for the default energy's edge metric, edge-free for contour.
     for (const auto& [metric, reason] :
-         {std::pair{"edge+visibility+smooth", "blank"}, std::pair{"contour", "no edges"}}) {
+         {std::pair{"edge+visibility", "blank"}, std::pair{"contour", "no edges"}}) {
         EditRequest r = request();
         r.metric = metric;
         EditSource s = source("A", kA, 1.0);

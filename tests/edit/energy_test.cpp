@@ -18,10 +18,12 @@ namespace tfs {
 namespace {
 
 TEST(EnergyNames, MetricWithOptionalTerms) {
-    EXPECT_EQ(defaultEnergy(), "edge+visibility+smooth");
+    EXPECT_EQ(defaultEnergy(), "edge+visibility");
     const EnergySpec d = parseEnergy(defaultEnergy());
     EXPECT_EQ(d.metric, "edge");
-    EXPECT_TRUE(d.visibility && d.smooth);
+    EXPECT_TRUE(d.visibility);
+    EXPECT_FALSE(d.smooth);
+    EXPECT_TRUE(parseEnergy("edge+visibility+smooth").smooth);
     const EnergySpec paper = parseEnergy("contour-paper");
     EXPECT_EQ(paper.metric, "contour-paper");
     EXPECT_FALSE(paper.visibility || paper.smooth);

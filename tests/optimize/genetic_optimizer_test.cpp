@@ -210,6 +210,29 @@ TEST(GeneticOptimizer, StopsWhenConverged) {
     EXPECT_NE(r.stopReason.find("converged"), std::string::npos) << r.stopReason;
 }
 
+TEST(GeneticOptimizer, ConvergenceIsRelativeToTheEnergysScale) {
+    // Every generation improves the best energy by about 0.05 % of itself: far above the absolute
+    // tolerance, below a 1 % relative one. The run stops after the stall window, not at the
+    // generation limit; without the relative part it runs to the limit.
+    Problem p = sphere();
+    int calls = 0;
+    p.energy = [&](std::span<const double>, int) { return 100.0 * std::pow(0.99999, calls++); };
+    OptimizerSettings s;
+    s.threads = 1;
+    s.maxGenerations = 80;
+    s.stallGenerations = 10;
+    s.tolerance = 1e-4;
+    s.relativeTolerance = 0.01;
+    const Result relative = GeneticOptimizer().minimize(p, s, {});
+    EXPECT_TRUE(relative.converged) << relative.stopReason;
+    EXPECT_LT(relative.generations, 80);
+    calls = 0;
+    s.relativeTolerance = 0.0;
+    const Result absolute = GeneticOptimizer().minimize(p, s, {});
+    EXPECT_FALSE(absolute.converged) << absolute.stopReason;
+    EXPECT_EQ(absolute.generations, 80);
+}
+
 TEST(GeneticOptimizer, EnergyErrorsPropagate) {
     Problem p = sphere();
     p.energy = [](std::span<const double>, int) -> double { throw Error("render failed"); };

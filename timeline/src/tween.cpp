@@ -66,7 +66,7 @@ std::string cacheKeyText(const Keyframe& p1, const Keyframe& p2, const Segment& 
       << o.monotoneTolerance << '\n'
       << g.population << ',' << g.crossover << ',' << g.mutation << ',' << g.mutationScale << ','
       << g.maxGenerations << ',' << g.elitism << ',' << g.stallGenerations << ',' << g.tolerance
-      << ',' << g.seed << '\n';
+      << ',' << g.relativeTolerance << ',' << g.seed << '\n';
     return k.str();
 }
 
@@ -124,19 +124,11 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
         return out;
     };
 
-    if (segment.method == TweenMethod::Linear) {
+    if (segment.method != TweenMethod::Similarity) {
+        const bool ot = segment.method == TweenMethod::OptimalTransport;
         for (int i = 1; i < n; ++i) {
             Frame f = frameAt(i);
-            f.tf = lerp(p1.tf, p2.tf, f.alpha);
-            f.image = tfs::render(volume, f.tf, f.camera, render);
-            out.inBetweens.push_back(std::move(f));
-        }
-        return finish();
-    }
-    if (segment.method == TweenMethod::OptimalTransport) {
-        for (int i = 1; i < n; ++i) {
-            Frame f = frameAt(i);
-            f.tf = transport(p1.tf, p2.tf, f.alpha);
+            f.tf = ot ? transport(p1.tf, p2.tf, f.alpha) : lerp(p1.tf, p2.tf, f.alpha);
             f.image = tfs::render(volume, f.tf, f.camera, render);
             out.inBetweens.push_back(std::move(f));
         }

@@ -255,9 +255,11 @@ EditProblem::Evaluation EditProblem::evaluate(const Lut& lut, int threads, Image
     const Impl& m = *impl_;
     VisibleWeights local;
     VisibleWeights& visible = visibleOut ? *visibleOut : local;
-    Image image = m.attribution.empty() ? m.cache->render(lut, threads)
-                                        : m.cache->render(lut, threads, m.attribution, visible);
-    const auto value = m.energy->evaluate(image, m.attribution.empty() ? nullptr : &visible);
+    // Visibility costs render time: measured only when the energy uses it or it is asked for.
+    const bool measure = !m.attribution.empty() && (m.spec.visibility || visibleOut);
+    Image image = measure ? m.cache->render(lut, threads, m.attribution, visible)
+                          : m.cache->render(lut, threads);
+    const auto value = m.energy->evaluate(image, measure ? &visible : nullptr);
     Evaluation e;
     e.image = value.image;
     e.visibility = value.visibility;

@@ -154,7 +154,8 @@ class SpecReader {
     void settings(const json& j, EditRequest& req) const {
         allowOnly(j, "ga",
                   {"population", "crossover", "mutation", "max_generations", "elitism",
-                   "stall_generations", "tolerance", "seed", "optimizer", "threads"});
+                   "stall_generations", "tolerance", "relative_tolerance", "seed", "optimizer",
+                   "threads"});
         auto& s = req.optimizerSettings;
         s.population = static_cast<int>(number(j, "population", "ga", s.population));
         s.crossover = number(j, "crossover", "ga", s.crossover);
@@ -164,6 +165,7 @@ class SpecReader {
         s.stallGenerations =
             static_cast<int>(number(j, "stall_generations", "ga", s.stallGenerations));
         s.tolerance = number(j, "tolerance", "ga", s.tolerance);
+        s.relativeTolerance = number(j, "relative_tolerance", "ga", s.relativeTolerance);
         s.seed = static_cast<std::uint64_t>(number(j, "seed", "ga", double(s.seed)));
         s.threads = static_cast<int>(number(j, "threads", "ga", s.threads));
         if (j.contains("optimizer")) req.optimizer = j["optimizer"].get<std::string>();

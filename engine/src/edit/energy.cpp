@@ -17,8 +17,8 @@ std::string defaultEnergy() { return EnergySpec{}.name(); }
 
 std::vector<std::string> energyNames() {
     std::vector<std::string> names = metricNames();
-    names.push_back("edge+visibility");
     names.push_back(defaultEnergy());
+    names.push_back(defaultEnergy() + "+smooth");
     return names;
 }
 

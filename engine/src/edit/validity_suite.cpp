@@ -181,8 +181,13 @@ ValiditySuite loadValiditySuite(const std::filesystem::path& path) {
     ValiditySuite suite;
     suite.path = path;
     try {
-        for (std::size_t i = 0; i < j["cases"].size(); ++i)
-            suite.cases.push_back(r.suiteCase(j["cases"][i], "cases[" + std::to_string(i) + "]"));
+        for (std::size_t i = 0; i < j["cases"].size(); ++i) {
+            const std::string where = "cases[" + std::to_string(i) + "]";
+            suite.cases.push_back(r.suiteCase(j["cases"][i], where));
+            for (std::size_t k = 0; k + 1 < suite.cases.size(); ++k)
+                if (suite.cases[k].name == suite.cases.back().name)
+                    r.fail(where, "a second case named '" + suite.cases.back().name + "'");
+        }
     } catch (const json::exception& e) {
         throw InputError(path.string(), std::string("wrong value type (") + e.what() + ")");
     }

@@ -60,6 +60,9 @@ void validateProblem(const Problem& problem, const OptimizerSettings& settings) 
     if (!(s.tolerance >= 0.0 && std::isfinite(s.tolerance))) {
         reject("tolerance must be finite and >= 0, got " + str(s.tolerance));
     }
+    if (!(s.relativeTolerance >= 0.0 && s.relativeTolerance < 1.0)) {
+        reject("relativeTolerance must lie in [0, 1), got " + str(s.relativeTolerance));
+    }
     if (s.threads < 0) reject("threads must be >= 0, got " + str(s.threads));
 
     const Bounds& b = problem.bounds;

@@ -1,6 +1,7 @@
 #include "tfs/optimize/run_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -36,7 +37,9 @@ void RunTracker::record(const std::vector<std::vector<double>>& population,
 
     if (generation_ == 0) {
         reference_ = result_.bestEnergy;
-    } else if (result_.bestEnergy < reference_ - settings_.tolerance) {
+    } else if (result_.bestEnergy <
+               reference_ - std::max(settings_.tolerance,
+                                     settings_.relativeTolerance * std::fabs(reference_))) {
         reference_ = result_.bestEnergy;
         stalled_ = 0;
     } else {
@@ -44,8 +47,9 @@ void RunTracker::record(const std::vector<std::vector<double>>& population,
     }
     if (settings_.stallGenerations > 0 && stalled_ >= settings_.stallGenerations) {
         std::ostringstream reason;
-        reason << "converged: best energy improved by less than " << settings_.tolerance << " over "
-               << settings_.stallGenerations << " generations";
+        reason << "converged: best energy improved by less than "
+               << std::max(settings_.tolerance, settings_.relativeTolerance * std::fabs(reference_))
+               << " over " << settings_.stallGenerations << " generations";
         stopConverged(reason.str());
     } else if (generation_ >= settings_.maxGenerations) {
         done_ = true;

@@ -182,8 +182,45 @@ std::size_t RayCache::bytes() const {
 
 namespace {
 
+// One ray of the cached render: with K > 0 it also carries what each of K sources put on screen.
+template <int K>
+Segment<K> compositeRay(const TileCache& tc, std::size_t pixel, const std::array<float, 4>* entries,
+                        const std::vector<std::int32_t>& visibleUpTo, float stop, float dScale,
+                        float sScale, const float* attribution) {
+    const CachedSample* base = tc.samples.data();
+    const std::uint32_t end = tc.begin[pixel + 1];
+    std::uint32_t b = tc.blockBegin[pixel];
+    Segment<K> ray;
+    for (std::uint32_t first = tc.begin[pixel]; first < end; first += kBlock, ++b) {
+        // A block is one cache line; the stream is memory bound, so ask ahead.
+        __builtin_prefetch(base + first + 4 * kBlock);
+        const BlockRange r = tc.blocks[b];
+        if (visibleUpTo[r.maxBin + 1] == visibleUpTo[r.minBin]) continue;
+        const CachedSample* s = base + first;
+        if (end - first >= kBlock) {
+            // Compositing is associative: the block's two halves are composited as independent
+            // chains and then joined, doubling the work in flight.
+            Segment<K> lo, hi;
+            for (int i = 0; i < kBlock / 2; ++i) {
+                lo.add(entries[s[i].cell], s[i], dScale, sScale, attribution);
+                hi.add(entries[s[i + kBlock / 2].cell], s[i + kBlock / 2], dScale, sScale,
+                       attribution);
+            }
+            ray.append(lo);
+            ray.append(hi);
+        } else {
+            Segment<K> tail;
+            for (const CachedSample* e = base + end; s != e; ++s)  // the ray's last, short block
+                tail.add(entries[s->cell], *s, dScale, sScale, attribution);
+            ray.append(tail);
+        }
+        if (ray.t <= 1.0f - stop) break;
+    }
+    return ray;
+}
+
 // The cached render, with K = 0 a plain image; with K > 0 also `visible` from `attribution`
-// (padded to K columns per cell).
+// (padded to K columns per cell) on the pixels visible->step samples.
 template <int K>
 void composite(const std::vector<TileCache>& tiles, const CompositeTable& table, const LutDomain& d,
                const RenderSettings& settings, float diffuseMax, float specularMax, int threads,
@@ -200,6 +237,7 @@ void composite(const std::vector<TileCache>& tiles, const CompositeTable& table,
         visibleUpTo[v + 1] = visibleUpTo[v] + (any ? 1 : 0);
     }
     const std::size_t stride = std::size_t(sources) + 1;
+    const int step = visible ? visible->step : 1;
 
     parallelFor(static_cast<int>(tiles.size()), threads, [&](int t) {
         const TileCache& tc = tiles[t];
@@ -208,37 +246,16 @@ void composite(const std::vector<TileCache>& tiles, const CompositeTable& table,
         std::size_t pixel = 0;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++pixel) {
-                const CachedSample* base = tc.samples.data();
-                const std::uint32_t end = tc.begin[pixel + 1];
-                std::uint32_t b = tc.blockBegin[pixel];
-                Segment<K> ray;
-                for (std::uint32_t first = tc.begin[pixel]; first < end; first += kBlock, ++b) {
-                    // A block is one cache line; the stream is memory bound, so ask ahead.
-                    __builtin_prefetch(base + first + 4 * kBlock);
-                    const BlockRange r = tc.blocks[b];
-                    if (visibleUpTo[r.maxBin + 1] == visibleUpTo[r.minBin]) continue;
-                    const CachedSample* s = base + first;
-                    if (end - first >= kBlock) {
-                        // Compositing is associative: the block's two halves are composited as
-                        // independent chains and then joined, doubling the work in flight.
-                        Segment<K> lo, hi;
-                        for (int i = 0; i < kBlock / 2; ++i) {
-                            lo.add(entries[s[i].cell], s[i], dScale, sScale, attribution);
-                            hi.add(entries[s[i + kBlock / 2].cell], s[i + kBlock / 2], dScale,
-                                   sScale, attribution);
-                        }
-                        ray.append(lo);
-                        ray.append(hi);
-                    } else {
-                        Segment<K> tail;
-                        for (const CachedSample* e = base + end; s != e;
-                             ++s)  // the ray's last, short block
-                            tail.add(entries[s->cell], *s, dScale, sScale, attribution);
-                        ray.append(tail);
-                    }
-                    if (ray.t <= 1.0f - stop) break;
+                if (K == 0 || x % step != 0 || y % step != 0) {
+                    const Segment<0> ray = compositeRay<0>(tc, pixel, entries, visibleUpTo, stop,
+                                                           dScale, sScale, nullptr);
+                    Accumulator{ray.r, ray.g, ray.b, 1.0f - ray.t}.writeTo(image.pixel(x, y),
+                                                                           settings.background);
+                    continue;
                 }
-                Accumulator acc{ray.r, ray.g, ray.b, 1.0f - ray.t};
+                const Segment<K> ray = compositeRay<K>(tc, pixel, entries, visibleUpTo, stop,
+                                                       dScale, sScale, attribution);
+                const Accumulator acc{ray.r, ray.g, ray.b, 1.0f - ray.t};
                 acc.writeTo(image.pixel(x, y), settings.background);
                 if constexpr (K > 0) {
                     float* out =
@@ -286,6 +303,9 @@ Image RayCache::render(const Lut& lut, int threads, const VisibilityAttribution&
     visible.width = settings.width;
     visible.height = settings.height;
     visible.sources = sources;
+    // A share over tens of thousands of pixels needs no more than a quarter of them; the search
+    // renders thousands of candidates, so only every second ray in x and y carries visibility.
+    visible.step = std::int64_t(settings.width) * settings.height >= 128 * 128 ? 2 : 1;
     visible.values.assign(std::size_t(settings.width) * settings.height * (sources + 1), 0.0f);
     // Columns padded to a power of two, so the kernel's loops have a fixed length.
     const int k = sources <= 2 ? 2 : (sources <= 4 ? 4 : 8);

@@ -97,10 +97,14 @@ double VisibleWeights::sum(int k, const Mask* mask) const {
     if (k < 0 || k > sources) throw Error("VisibleWeights::sum: no column " + std::to_string(k));
     if (mask && (mask->width != width || mask->height != height))
         throw Error("VisibleWeights::sum: mask size differs from the image's");
-    const std::size_t stride = std::size_t(sources) + 1, pixels = std::size_t(width) * height;
+    const std::size_t stride = std::size_t(sources) + 1;
+    const int st = std::max(1, step);
     double s = 0;
-    for (std::size_t p = 0; p < pixels; ++p)
-        if (!mask || mask->values[p]) s += values[p * stride + k];
+    for (int y = 0; y < height; y += st)
+        for (int x = 0; x < width; x += st) {
+            const std::size_t p = std::size_t(y) * width + x;
+            if (!mask || mask->values[p]) s += values[p * stride + k];
+        }
     return s;
 }
 

@@ -39,7 +39,7 @@ struct EditSettings {
     int generations = 40;
     int population = 40;
     std::uint64_t seed = 1;
-    std::string metric = "edge+visibility+smooth";  ///< the energy (tfs/edit/energy.h)
+    std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
 };
 
 class StudioModel : public QObject {

@@ -40,7 +40,7 @@ struct EditRequest {
     Camera camera;          ///< the common target view
     RenderSettings render;  ///< the optimisation image (the paper uses 256 x 256)
     /// The energy (energy.h): an image metric, optionally "+visibility" and "+smooth".
-    std::string metric = "edge+visibility+smooth";
+    std::string metric = "edge+visibility";
     MetricOptions metricOptions;
     std::string optimizer = "ga";
     OptimizerSettings optimizerSettings;

@@ -37,21 +37,26 @@
 namespace tfs {
 
 /// An energy by name: an image metric (metricNames()), optionally "+visibility" (the object-space
-/// term above) and "+smooth" (a roughness prior on the TF: opacity that oscillates more along
-/// the value axis than the sources together do costs, so the search does not buy a score with a
-/// grainy TF). "edge+visibility+smooth" is the default; a bare metric name is the paper's energy.
+/// and blend-progress terms above) and "+smooth" (a roughness prior on the TF: opacity that
+/// oscillates more along the value axis than the sources together do costs). "edge+visibility"
+/// is the default; a bare metric name is the paper's energy. The prior is not in the default:
+/// measured, it changes no judgement of the validity suite (edge+visibility already ranks a
+/// grainy TF below its smooth original) and it holds the search near the linear combinations
+/// (fuse 1/1 on the sample CT: energy 1.04 with it, 0.56 without; the result without it is no
+/// grainier than the bone source; docs/metric-check.md).
 struct EnergySpec {
     std::string metric = "edge";
     bool visibility = true;
-    bool smooth = true;
+    bool smooth = false;
     [[nodiscard]] std::string name() const;
 };
 
 /// Throws InputError for an unknown metric or suffix, naming the known ones.
 EnergySpec parseEnergy(std::string_view name);
-/// "edge+visibility+smooth".
+/// "edge+visibility".
 std::string defaultEnergy();
-/// Every metric alone, then the default; for help texts and the validity suite.
+/// Every metric alone, then the default and the default with +smooth; for help texts and the
+/// validity suite.
 std::vector<std::string> energyNames();
 
 /// Weights of the object-space terms when the spec enables them.

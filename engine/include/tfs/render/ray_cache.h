@@ -27,8 +27,9 @@ class RayCache {
     /// parallel callers such as the optimizer want).
     [[nodiscard]] Image render(const Lut& lut, int threads = 0) const;
     /// As above, also filling `visible` with what each source of `attribution` puts on screen
-    /// (visibility.h); `attribution` must be on the cache's domain (throws Error otherwise) and
-    /// have at most kMaxVisibilitySources sources.
+    /// (visibility.h; on every second pixel in x and y from 128 x 128 up, see
+    /// VisibleWeights::step); `attribution` must be on the cache's domain (throws Error
+    /// otherwise) and have at most kMaxVisibilitySources sources.
     [[nodiscard]] Image render(const Lut& lut, int threads,
                                const VisibilityAttribution& attribution,
                                VisibleWeights& visible) const;

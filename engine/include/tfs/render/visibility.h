@@ -43,6 +43,9 @@ VisibilityAttribution makeAttribution(const std::vector<Lut>& sourceLuts);
 /// column what no source classifies. The columns of a pixel sum to its composited opacity.
 struct VisibleWeights {
     int width = 0, height = 0, sources = 0;
+    /// Pixels measured: those with x and y multiples of step (the others hold 0). The direct
+    /// path measures every pixel; the cached path every second one from 128 x 128 up.
+    int step = 1;
     std::vector<float> values;  ///< (y * width + x) * (sources + 1) + k
 
     /// Sum of column k (sources = the unattributed column) over the mask's pixels (all when

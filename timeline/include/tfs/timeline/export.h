@@ -37,7 +37,7 @@ struct RunChoices {
     std::string outDir, method, pace = "alpha";
     std::optional<std::uint64_t> seed;
     std::optional<int> generations, population;
-    double coherence = 0.5;
+    double coherence = 0.0;
     bool noWarmStart = false, literalTargets = false, noCache = false, monotonePacing = false;
 };
 

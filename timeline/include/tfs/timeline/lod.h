@@ -18,12 +18,11 @@ void replaceRun(Animation& animation, int first, int last, Keyframe merged);
 /// Throws InputError from the edit.
 Keyframe fuseKeyframes(const PreparedVolume& volume, const Animation& animation,
                        const LodMerge& merge, const OptimizerSettings& optimizer,
-                       const std::string& metric = "edge+visibility+smooth");
+                       const std::string& metric = "edge+visibility");
 
 /// Applies every merge of animation.lod (last first, so earlier indices stay valid) and clears
 /// the list. Throws InputError (validate(), the edits).
 void applyLod(Animation& animation, const PreparedVolume& volume,
-              const OptimizerSettings& optimizer,
-              const std::string& metric = "edge+visibility+smooth");
+              const OptimizerSettings& optimizer, const std::string& metric = "edge+visibility");
 
 }  // namespace tfs::timeline

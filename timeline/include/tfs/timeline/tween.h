@@ -17,13 +17,16 @@
 namespace tfs::timeline {
 
 struct TweenOptions {
-    std::string metric = "edge+visibility+smooth";  ///< the energy (tfs/edit/energy.h)
-    OptimizerSettings optimizer;                    ///< per in-between frame
+    std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
+    OptimizerSettings optimizer;             ///< per in-between frame
     /// Target S_k = floor_k + a_k (1 - floor_k), floor_k = S of the other keyframe against k;
     /// false = the paper's literal targets S_k = a_k.
     bool mapTargets = true;
-    bool warmStart = true;         ///< seed each frame's GA with the previous frame's TF
-    double coherenceWeight = 0.5;  ///< pull towards the previous frame's TF; 0 = off
+    bool warmStart = true;  ///< seed each frame's GA with the previous frame's TF
+    /// Pull towards the previous frame's TF; 0 = off (the default: measured on the three
+    /// sample segments with the default energy, the pull made frames lag and then jump,
+    /// non-uniformity 0.47 against 0.27 off on the skin -> bone segments; docs/timeline.md).
+    double coherenceWeight = 0.0;
     /// Allowed rise of S to the first keyframe (and fall of S to the second) from one frame to
     /// the next before the frame is re-solved (coherence x 4), then held at the previous frame.
     double monotoneTolerance = 0.02;
