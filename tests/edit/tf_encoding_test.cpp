@@ -90,3 +90,22 @@ TEST(TfEncoding, MixedKindsAndTransparentSourcesAreRejected) {
 
 }  // namespace
 }  // namespace tfs
+
+namespace tfs {
+namespace {
+
+TEST(GenomeBands, SplitAtZerosAndValleysNotAtRamps) {
+    using Bands = std::vector<std::pair<std::size_t, std::size_t>>;
+    // Skin at 0.08, a dip to 0.004, bone ramping to 1: two bands (the dip is under a fifth of
+    // the lower peak, 0.08), the ramp 0.2 -> 1 stays one band.
+    const std::vector<double> skinBone{0.08, 0.08, 0.055, 0.015, 0.004, 0.04, 0.2, 0.6, 1.0};
+    EXPECT_EQ(genomeBands(skinBone), (Bands{{0, 3}, {5, 9}}));
+    const std::vector<double> zeros{0.0, 0.5, 0.5, 0.0, 0.0, 0.3, 0.0, 0.9};
+    EXPECT_EQ(genomeBands(zeros), (Bands{{1, 3}, {5, 6}, {7, 8}}));
+    const std::vector<double> one{0.0, 0.2, 0.6, 1.0, 0.6, 0.0};
+    EXPECT_TRUE(genomeBands(one).empty());
+    EXPECT_TRUE(genomeBands(std::vector<double>{}).empty());
+}
+
+}  // namespace
+}  // namespace tfs

@@ -11,6 +11,7 @@
 //       positions, shapes and colours are fixed.
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "tfs/optimize/optimizer.h"
@@ -42,6 +43,12 @@ class TfEncoding {
 
 /// Throws InputError when `sources` is empty or mixes 1D and 2D TFs.
 std::unique_ptr<TfEncoding> makeEncoding(const std::vector<TransferFunction>& sources);
+
+/// The bands of a genome: maximal runs [first, second) of genes between valleys (genes under a
+/// fifth of the smaller of the highest genes on either side) or zeros. 1D: opacity bands along
+/// the value axis, such as skin and bone in one TF; 2D: widgets. Empty when there are fewer
+/// than two bands.
+std::vector<std::pair<std::size_t, std::size_t>> genomeBands(std::span<const double> genome);
 
 /// The 1D encoding's sample positions for a set of sources (exposed for tests and the studio).
 std::vector<double> genomePositions(const std::vector<TransferFunction1D>& sources);
