@@ -38,6 +38,15 @@ void run(const EditArgs& a) {
     if (!a.optimizer.empty()) flagged("--optimizer", [&] { (void)makeOptimizer(a.optimizer); });
     if (a.size && (*a.size < 16 || *a.size > 4096))
         throw InputError("--size must lie between 16 and 4096 pixels");
+    if (a.finalSize < 16 || a.finalSize > 8192)
+        throw InputError("--final-size must lie between 16 and 8192 pixels, got " +
+                         std::to_string(a.finalSize));
+    if (a.generations && (*a.generations < 0 || *a.generations > 100000))
+        throw InputError("--generations must lie between 0 and 100000");
+    if (a.population && (*a.population < 2 || *a.population > 10000))
+        throw InputError("--population must lie between 2 and 10000");
+    if (a.threads && (*a.threads < 0 || *a.threads > 1024))
+        throw InputError("--threads must lie between 0 (all cores) and 1024");
     EditSpec spec = loadEditSpec(a.spec, a.size);
     EditRequest& req = spec.request;
     if (a.seed) req.optimizerSettings.seed = *a.seed;

@@ -100,6 +100,22 @@ TEST_F(EditTest, WritesTargetAndReport) {
     EXPECT_TRUE(tempLeftovers(out).empty());
 }
 
+TEST_F(EditTest, BadFlagsFailBeforeAnyWork) {
+    // --final-size used to be checked only after the search, with target.tf.json written.
+    const auto path = writeSpec(spec());
+    for (const char* size : {"0", "-1", "100000"}) {
+        const RunResult r =
+            run("edit " + quote(path) + " -o " + quote(dir_ / "out") + " --final-size " + size);
+        expectBadInput(r, "--final-size");
+        expectNoOutputs(dir_ / "out");
+    }
+    expectBadInput(run("edit " + quote(path) + " -o " + quote(dir_ / "out") + " --threads -5"),
+                   "--threads");
+    expectBadInput(
+        run("edit " + quote(path) + " -o " + quote(dir_ / "out") + " --population 1000000000"),
+        "--population");
+}
+
 TEST_F(EditTest, CompareLinearWritesBaseline) {
     const auto out = dir_ / "out";
     const RunResult r = edit(writeSpec(spec()), out, "-q --compare-linear");

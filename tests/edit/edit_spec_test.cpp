@@ -75,6 +75,15 @@ TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
     expectError(R"({"op":"blend","sources":[{"tf":"a.json","alpha":0.5}]})", "two sources");
     expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})", "tf_kind", R"(, "tf_kind": "2d")");
     EXPECT_THROW(parseEditSpec("{not json", dir, "spec.json"), InputError);
+    // Absurd settings that allocated gigabytes or wrapped around (issue 17) name their field.
+    const std::string fuse = R"({"op":"fuse","sources":[{"tf":"a.json"}]})";
+    expectError(fuse, "'population' must be a whole number in [2, 10000], got 1000000000.0",
+                R"(, "ga": {"population": 1e9})");
+    expectError(fuse, "'population'", R"(, "ga": {"population": 1e20})");
+    expectError(fuse, "'linear_steps'", R"(, "linear_steps": 1e9)");
+    expectError(fuse, "'linear_steps'", R"(, "linear_steps": -3)");
+    expectError(fuse, "background", R"(, "background": [2, 0, 0])");
+    expectError(fuse, "'threads'", R"(, "ga": {"threads": -5})");
 }
 
 }  // namespace

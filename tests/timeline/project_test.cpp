@@ -102,7 +102,18 @@ TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
                   .find("lod[0].merge: keyframe index 3 out of range"),
               std::string::npos);
     EXPECT_NE(error(text(R"(, "fisheye": {"focus": 5})")).find("fisheye.focus"), std::string::npos);
-    EXPECT_NE(error(text("", "0")).find("segments[0].frames: must be >= 1"), std::string::npos);
+    EXPECT_NE(error(text("", "0")).find("segments[0].frames: must lie in [1, 1000]"),
+              std::string::npos);
+    // Values that ran for ever or filled the disk (issue 17), and a fraction read as a whole.
+    for (const char* frames : {"1e9", "1000000000", "1.5"})
+        EXPECT_NE(error(text("", frames)).find("segments[0].frames"), std::string::npos) << frames;
+    auto withFps = [&](const std::string& fps) {
+        std::string t = text();
+        t.replace(t.find("\"fps\": 24"), 9, "\"fps\": " + fps);
+        return t;
+    };
+    for (const char* fps : {"1e9", "1e-300", "0"})
+        EXPECT_NE(error(withFps(fps)).find("fps: must lie in [1, 240]"), std::string::npos) << fps;
     EXPECT_NE(error(text("", "10", "2")).find("made by a newer tfstudio"), std::string::npos);
     std::filesystem::remove(dir / "tf" / "b.json");
     const std::string missing = error(text());

@@ -62,18 +62,23 @@ void validate(const Animation& a, const std::string& what) {
                              std::to_string(a.segments.size()));
     if (a.width < 1 || a.height < 1 || a.width > 16384 || a.height > 16384)
         fail("size", "must be 1..16384 pixels");
-    if (!(a.fps > 0) || !std::isfinite(a.fps)) fail("fps", "must be > 0");
+    // The bounds keep a typo from running for ever or filling the disk: the CLI's --fps takes
+    // 1..240 too, and a thousand frames is 33 s of one segment at 30 fps.
+    if (!(a.fps >= 1 && a.fps <= 240))
+        fail("fps", "must lie in [1, 240], got " + std::to_string(a.fps));
     for (int k = 0; k < n; ++k) {
         const auto& kf = a.keyframes[k];
         const std::string field = "keyframes[" + std::to_string(k) + "]";
-        if (!(kf.hold >= 0) || !std::isfinite(kf.hold)) fail(field + ".hold", "must be >= 0");
+        if (!(kf.hold >= 0 && kf.hold <= 3600))
+            fail(field + ".hold", "must lie in [0, 3600] seconds");
         if (is2D(kf.tf) != is2D(a.keyframes[0].tf))
             fail(field + ".tf", "mixes 1D and 2D transfer functions");
     }
     for (std::size_t s = 0; s < a.segments.size(); ++s)
-        if (a.segments[s].frames < 1)
+        if (a.segments[s].frames < 1 || a.segments[s].frames > kMaxSegmentFrames)
             fail("segments[" + std::to_string(s) + "].frames",
-                 "must be >= 1, got " + std::to_string(a.segments[s].frames));
+                 "must lie in [1, " + std::to_string(kMaxSegmentFrames) + "], got " +
+                     std::to_string(a.segments[s].frames));
     std::vector<bool> used(static_cast<std::size_t>(n), false);
     for (std::size_t m = 0; m < a.lod.size(); ++m) {
         const auto& lod = a.lod[m];
@@ -210,7 +215,14 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
             Segment seg;
             seg.method = parseMethod(segments[s].value("method", std::string("similarity")),
                                      what + ": " + field + ".method");
-            seg.frames = segments[s].value("frames", 10);
+            if (segments[s].contains("frames")) {
+                const json& f = segments[s]["frames"];
+                if (!f.is_number_integer() ||
+                    std::fabs(f.get<double>()) > double(kMaxSegmentFrames) * 10)
+                    throw InputError(what, field + ".frames: must be a whole number in [1, " +
+                                               std::to_string(kMaxSegmentFrames) + "]");
+                seg.frames = f.get<int>();
+            }
             seg.easing = parseEasing(segments[s].value("easing", std::string("linear")),
                                      what + ": " + field + ".easing");
             a.segments.push_back(seg);

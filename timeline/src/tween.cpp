@@ -235,7 +235,11 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     }
 
     if (!cacheFile.empty()) {
-        std::filesystem::create_directories(options.cacheDir);
+        std::error_code ec;
+        std::filesystem::create_directories(options.cacheDir, ec);
+        if (ec)
+            throw InputError(options.cacheDir.string(),
+                             "cannot create the tween cache folder (" + ec.message() + ")");
         json frames = json::array();
         for (const Frame& f : out.inBetweens)
             frames.push_back({{"tf", json::parse(serializeTransferFunction(f.tf))},

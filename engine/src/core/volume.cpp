@@ -1,6 +1,7 @@
 #include "tfs/core/volume.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "tfs/core/error.h"
@@ -67,6 +68,16 @@ std::size_t byteSize(ScalarType type) {
     return 0;
 }
 
+namespace {
+
+std::string compact(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+}  // namespace
+
 std::array<float, 2> valueRange(const Volume& volume) {
     if (volume.data.empty()) throw InputError(volume.source, "volume holds no voxels");
     float lo = std::numeric_limits<float>::infinity();
@@ -90,6 +101,14 @@ void validate(const Volume& volume) {
     for (double s : volume.spacing)
         if (!(s > 0.0) || !std::isfinite(s))
             throw InputError(volume.source, "voxel spacing must be positive and finite");
+    // Beyond these the renderer's voxel-index arithmetic (float) loses the volume: an atom is
+    // 1e-7 mm, the largest scanner bore 1e3.
+    for (double s : volume.spacing)
+        if (s < 1e-9 || s > 1e9)
+            throw InputError(volume.source,
+                             "voxel spacing " + compact(s) + " mm lies outside [1e-9, 1e9] mm");
+    for (double o : volume.origin)
+        if (!std::isfinite(o)) throw InputError(volume.source, "origin is not finite");
     if (volume.data.size() != volume.voxelCount())
         throw InputError(volume.source, "holds " + std::to_string(volume.data.size()) +
                                             " voxels, dimensions need " +

@@ -1,5 +1,6 @@
 #include "tfs/edit/edit_spec.h"
 
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -40,6 +41,18 @@ class SpecReader {
         }
         if (!j[key].is_number()) fail(where, "'" + key + "' must be a number");
         return j[key].get<double>();
+    }
+
+    /// A whole number in [lo, hi] (named in the message), or `fallback` when absent.
+    int integer(const json& j, const std::string& key, const std::string& where, int fallback,
+                int lo, int hi) const {
+        if (!j.contains(key)) return fallback;
+        const json& v = j[key];
+        if (!v.is_number() || std::floor(v.get<double>()) != v.get<double>() ||
+            v.get<double>() < lo || v.get<double>() > hi)
+            fail(where, "'" + key + "' must be a whole number in [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "], got " + v.dump());
+        return static_cast<int>(v.get<double>());
     }
 
     std::filesystem::path file(const json& j, const std::string& key,
@@ -157,17 +170,16 @@ class SpecReader {
                    "stall_generations", "tolerance", "relative_tolerance", "seed", "optimizer",
                    "threads"});
         auto& s = req.optimizerSettings;
-        s.population = static_cast<int>(number(j, "population", "ga", s.population));
+        s.population = integer(j, "population", "ga", s.population, 2, 10000);
         s.crossover = number(j, "crossover", "ga", s.crossover);
         s.mutation = number(j, "mutation", "ga", s.mutation);
-        s.maxGenerations = static_cast<int>(number(j, "max_generations", "ga", s.maxGenerations));
-        s.elitism = static_cast<int>(number(j, "elitism", "ga", s.elitism));
-        s.stallGenerations =
-            static_cast<int>(number(j, "stall_generations", "ga", s.stallGenerations));
+        s.maxGenerations = integer(j, "max_generations", "ga", s.maxGenerations, 0, 100000);
+        s.elitism = integer(j, "elitism", "ga", s.elitism, 0, 9999);
+        s.stallGenerations = integer(j, "stall_generations", "ga", s.stallGenerations, 0, 100000);
         s.tolerance = number(j, "tolerance", "ga", s.tolerance);
         s.relativeTolerance = number(j, "relative_tolerance", "ga", s.relativeTolerance);
         s.seed = static_cast<std::uint64_t>(number(j, "seed", "ga", double(s.seed)));
-        s.threads = static_cast<int>(number(j, "threads", "ga", s.threads));
+        s.threads = integer(j, "threads", "ga", s.threads, 0, 1024);
         if (j.contains("optimizer")) req.optimizer = j["optimizer"].get<std::string>();
     }
 
@@ -217,11 +229,16 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
         req.render.samplesPerVoxel = r.number(j, "samples_per_voxel", "", 2.0);
         if (j.contains("metric")) req.metric = j["metric"].get<std::string>();
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
-        req.linearSteps = static_cast<int>(r.number(j, "linear_steps", "", 0));
+        req.linearSteps = r.integer(j, "linear_steps", "", 0, 0, 101);
+        if (req.linearSteps == 1) r.fail("", "'linear_steps' must be 0 (automatic) or 2 to 101");
         if (j.contains("background")) {
             const auto& b = j["background"];
             if (!b.is_array() || b.size() != 3) r.fail("background", "must be [r, g, b] in 0..1");
-            for (int q = 0; q < 3; ++q) req.render.background[q] = b[q].get<float>();
+            for (int q = 0; q < 3; ++q) {
+                if (!b[q].is_number() || !(b[q].get<double>() >= 0 && b[q].get<double>() <= 1))
+                    r.fail("background", "must be [r, g, b] in 0..1");
+                req.render.background[q] = b[q].get<float>();
+            }
         }
         spec.tfKind = j.contains("tf_kind") ? j["tf_kind"].get<std::string>() : "1d";
         if (spec.tfKind != "1d" && spec.tfKind != "2d")

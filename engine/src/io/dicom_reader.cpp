@@ -66,6 +66,22 @@ std::string millimetres(double v) {
 
 Volume readDicomSeries(const std::filesystem::path& folder) {
     const std::string file = displayName(folder);
+    // VTK opens every entry of the folder: a FIFO (or a device) would block it for ever.
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        const auto status = entry.symlink_status(ec);
+        if (ec) break;
+        if (!std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status) &&
+            !std::filesystem::is_symlink(status))
+            throw InputError(file, "folder holds " + entry.path().filename().string() +
+                                       ", which is not a regular file (a pipe or device); a "
+                                       "DICOM folder must hold files only");
+        if (std::filesystem::is_symlink(status) &&
+            !std::filesystem::is_regular_file(entry.status(ec)) &&
+            !std::filesystem::is_directory(entry.status(ec)))
+            throw InputError(file, "folder holds " + entry.path().filename().string() +
+                                       ", a link to something that is not a regular file");
+    }
     auto reader = vtkSmartPointer<SeriesReader>::New();
     reader->SetDirectoryName(file.c_str());
     std::vector<std::pair<float, std::string>> slices;

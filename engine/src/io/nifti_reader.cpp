@@ -2,8 +2,13 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkPointData.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
 
 #include "raw_data.h"
 #include "readers.h"
@@ -27,11 +32,93 @@ bool translationOnly(vtkMatrix4x4* m, const std::array<double, 3>& spacing) {
     return true;
 }
 
+std::string compact(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+template <class T>
+T field(const std::vector<unsigned char>& h, std::size_t offset, bool swap) {
+    T v;
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, h.data() + offset, sizeof(T));
+    if (swap)
+        for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
+
+// The header checked before VTK reads it: vtkNIFTIImageReader crashes on an unknown datatype and
+// accepts a zero voxel size or an infinite scale as if they were fine. gzread reads plain and
+// gzip-compressed files alike.
+void checkNiftiHeader(const std::filesystem::path& path, const std::string& file) {
+    std::vector<unsigned char> h(540, 0);
+    gzFile in = gzopen(path.string().c_str(), "rb");
+    if (!in) throw InputError(file, "cannot be opened");
+    const int got = gzread(in, h.data(), static_cast<unsigned>(h.size()));
+    gzclose(in);
+    if (got < 348) throw InputError(file, "is not a NIfTI file (shorter than a NIfTI header)");
+    const auto size = field<std::int32_t>(h, 0, false);
+    const auto swapped = field<std::int32_t>(h, 0, true);
+    const bool v2 = size == 540 || swapped == 540;
+    const bool swap = size != 348 && size != 540;
+    if (!v2 && size != 348 && swapped != 348)
+        throw InputError(file, "is not a NIfTI file (sizeof_hdr is " + std::to_string(size) +
+                                   ", not 348 or 540)");
+    if (v2 && got < 540)
+        throw InputError(file, "is not a NIfTI file (shorter than a NIfTI-2 header)");
+    const char* magic = reinterpret_cast<const char*>(h.data() + (v2 ? 4 : 344));
+    if (std::memcmp(magic, v2 ? "n+2" : "n+1", 3) != 0 &&
+        std::memcmp(magic, v2 ? "ni2" : "ni1", 3) != 0)
+        throw InputError(file, "is not a NIfTI file (no n+1 / ni1 / n+2 / ni2 magic)");
+    const int datatype = field<std::int16_t>(h, v2 ? 12 : 70, swap);
+    const int bitpix = field<std::int16_t>(h, v2 ? 14 : 72, swap);
+    struct Type {
+        int code, bits;
+    };
+    static const Type known[] = {{2, 8},   {4, 16},   {8, 32},   {16, 32},   {64, 64},
+                                 {256, 8}, {512, 16}, {768, 32}, {1024, 64}, {1280, 64}};
+    const Type* type = nullptr;
+    for (const Type& t : known)
+        if (t.code == datatype) type = &t;
+    if (!type)
+        throw InputError(file, "NIfTI datatype " + std::to_string(datatype) +
+                                   " is not a scalar type tfstudio reads (integers of 8-64 "
+                                   "bits, float32, float64)");
+    if (bitpix != type->bits)
+        throw InputError(file, "NIfTI bitpix " + std::to_string(bitpix) +
+                                   " does not match datatype " + std::to_string(datatype) + " (" +
+                                   std::to_string(type->bits) + " bits)");
+    double dim[8], pixdim[8];
+    for (int i = 0; i < 8; ++i) {
+        dim[i] = v2 ? double(field<std::int64_t>(h, 16 + 8 * i, swap))
+                    : double(field<std::int16_t>(h, 40 + 2 * i, swap));
+        pixdim[i] = v2 ? field<double>(h, 104 + 8 * i, swap) : field<float>(h, 76 + 4 * i, swap);
+    }
+    if (dim[0] < 1 || dim[0] > 7)
+        throw InputError(file, "NIfTI dim[0] (the number of dimensions) is " +
+                                   std::to_string(int(dim[0])) + ", not 1 to 7");
+    for (int i = 1; i <= std::min(3, int(dim[0])); ++i) {
+        if (dim[i] < 1)
+            throw InputError(file, "NIfTI dim[" + std::to_string(i) + "] is " + compact(dim[i]) +
+                                       ", not positive");
+        if (!(pixdim[i] > 0) || !std::isfinite(pixdim[i]))
+            throw InputError(file, "NIfTI voxel size pixdim[" + std::to_string(i) + "] is " +
+                                       compact(pixdim[i]) + ", not a positive number");
+    }
+    const double slope = v2 ? field<double>(h, 176, swap) : field<float>(h, 112, swap);
+    const double inter = v2 ? field<double>(h, 184, swap) : field<float>(h, 116, swap);
+    if (!std::isfinite(slope) || !std::isfinite(inter))
+        throw InputError(file, "NIfTI intensity scale (scl_slope, scl_inter) is not finite");
+}
+
 }  // namespace
 
 Volume readNifti(const std::filesystem::path& path) {
     const std::string file = displayName(path);
     fileSize(path);
+    checkNiftiHeader(path, file);
     auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
     {
         VtkMessageCapture capture;

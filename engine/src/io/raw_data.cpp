@@ -1,10 +1,12 @@
 #include "raw_data.h"
 
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -45,6 +47,15 @@ void decodeAs(const unsigned char* src, std::size_t count, bool swap, float* dst
 
 std::string bytesText(std::uintmax_t n) { return std::to_string(n) + " bytes"; }
 
+std::string gigabytes(double bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+    return text;
+}
+
+// A voxel as loaded (float) and as prepared for rendering (value and gradient, 4 floats).
+constexpr double kBytesPerVoxelInMemory = 4 + 16;
+
 // Voxels decoded per read: large enough to amortise the calls, small enough to stay in cache.
 constexpr std::size_t kChunkVoxels = 1 << 18;
 
@@ -79,6 +90,18 @@ std::size_t expectedBytes(const std::array<int, 3>& dims, ScalarType type,
             throw InputError(file, "dimensions are too large");
         total *= static_cast<std::size_t>(d);
     }
+    // Checked before anything is allocated: a small (e.g. compressed) file can declare a volume
+    // no machine holds, and finding out by allocating takes gigabytes and minutes.
+    const double voxels = double(dims[0]) * dims[1] * dims[2];
+    const double needed = voxels * kBytesPerVoxelInMemory;
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+    if (pages > 0 && pageSize > 0 && needed > double(pages) * double(pageSize))
+        throw InputError(file, "a " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                                   "x" + std::to_string(dims[2]) + " volume needs " +
+                                   gigabytes(needed) +
+                                   " in memory (its voxels and their gradients), more than this "
+                                   "machine's " +
+                                   gigabytes(double(pages) * double(pageSize)));
     return total;
 }
 

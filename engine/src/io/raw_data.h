@@ -21,7 +21,8 @@ std::string lowerCase(std::string text);
 /// Size of a regular file. Throws InputError naming `path` when it is missing or not a file.
 std::uintmax_t fileSize(const std::filesystem::path& path);
 
-/// Bytes that dims x type need. Throws InputError naming `file` on non-positive dims or overflow.
+/// Bytes that dims x type need. Throws InputError naming `file` on non-positive dims, overflow,
+/// or a volume whose voxels and gradients would not fit this machine's physical memory.
 std::size_t expectedBytes(const std::array<int, 3>& dims, ScalarType type, const std::string& file);
 
 /// Reads `count` voxels of `type` from `offset` into `out` (resized once the file size is

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "render_internal.h"
 #include "tfs/core/error.h"
@@ -7,6 +9,14 @@
 
 namespace tfs {
 namespace {
+
+constexpr double kMaxGradient = 1e18;
+
+std::string compactValue(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
 
 // Central differences (one-sided at the borders), in data units per mm.
 void computeGradients(PreparedVolume::Impl& p) {
@@ -22,9 +32,12 @@ void computeGradients(PreparedVolume::Impl& p) {
                     hi[axis] = std::min(hi[axis] + 1, v.dims[axis] - 1);
                     const int span = hi[axis] - lo[axis];
                     if (span == 0) return 0.0f;
-                    return static_cast<float>(
-                        (v.at(hi[0], hi[1], hi[2]) - v.at(lo[0], lo[1], lo[2])) /
-                        (span * v.spacing[axis]));
+                    // In double and clamped, so that extreme (finite) values still give a finite
+                    // gradient magnitude in float (1e18 squared, three times, fits).
+                    const double g =
+                        (double(v.at(hi[0], hi[1], hi[2])) - double(v.at(lo[0], lo[1], lo[2]))) /
+                        (span * v.spacing[axis]);
+                    return static_cast<float>(std::clamp(g, -kMaxGradient, kMaxGradient));
                 };
                 p.voxels[v.index(i, j, k)] = {v.at(i, j, k), diff(0), diff(1), diff(2)};
             }
@@ -63,8 +76,16 @@ PreparedVolume::PreparedVolume(const Volume& volume) : impl_(std::make_unique<Im
                              "needs at least 2 voxels along each axis to be rendered");
     impl_->volume = volume;
     const auto range = valueRange(volume);
+    // The classification grid spans the values in float: a wider span is not a number there.
+    if (double(range[1]) - double(range[0]) > 1e37)
+        throw InputError(volume.source, "values span " + compactValue(range[0]) + " .. " +
+                                            compactValue(range[1]) +
+                                            ", too wide to classify (at most 1e37)");
     impl_->vmin = range[0];
-    impl_->vmax = range[1] > range[0] ? range[1] : range[0] + 1.0f;
+    // A constant volume still needs a grid of non-zero width, one that float can tell from 0
+    // at the volume's magnitude (1e8 + 1 is 1e8 in float).
+    const float width = std::max(1.0f, std::fabs(range[0]) * 1e-5f);
+    impl_->vmax = range[1] > range[0] ? range[1] : range[0] + width;
     computeGradients(*impl_);
     impl_->gmax = gradientPercentile(impl_->voxels);
     const auto e = volume.extent();

@@ -44,7 +44,8 @@ struct Volume {
 /// empty or holds NaN or infinite values.
 std::array<float, 2> valueRange(const Volume& volume);
 
-/// Checks dims > 0, data size = voxel count, spacing > 0 and finite, values finite.
+/// Checks dims > 0, data size = voxel count, spacing finite and in [1e-9, 1e9] mm, origin
+/// finite, values finite.
 /// Throws InputError naming volume.source.
 void validate(const Volume& volume);
 

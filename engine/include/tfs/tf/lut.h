@@ -16,14 +16,15 @@ struct LutDomain {
     float gradientMax = 1.0f;  ///< gradient magnitudes >= this fall in the last bin
     int gradientBins = 1;
 
-    [[nodiscard]] float valueToBin(float v) const {  ///< continuous bin coordinate, clamped
-        float t = (v - valueMin) / (valueMax - valueMin) * (valueBins - 1);
-        return t < 0.0f ? 0.0f : (t > valueBins - 1 ? float(valueBins - 1) : t);
+    /// Continuous bin coordinate, clamped; NaN (from an overflowing sample) goes to bin 0.
+    [[nodiscard]] float valueToBin(float v) const {
+        const float t = (v - valueMin) / (valueMax - valueMin) * (valueBins - 1);
+        return t > 0.0f ? (t < valueBins - 1 ? t : float(valueBins - 1)) : 0.0f;
     }
     [[nodiscard]] int gradientToBin(float g) const {
         if (gradientBins <= 1) return 0;
-        int b = static_cast<int>(g / gradientMax * gradientBins);
-        return b < 0 ? 0 : (b >= gradientBins ? gradientBins - 1 : b);
+        const float t = g / gradientMax * gradientBins;
+        return t > 0.0f ? (t < gradientBins - 1 ? static_cast<int>(t) : gradientBins - 1) : 0;
     }
     [[nodiscard]] double binValue(int bin) const {
         return valueMin + (valueMax - valueMin) * bin / double(valueBins - 1);

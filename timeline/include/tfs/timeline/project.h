@@ -41,6 +41,9 @@ struct Keyframe {
 
 /// The tween from keyframe k to k + 1. `frames` is the paper's N: steps i = 0..N with i = 0 the
 /// first keyframe and i = N the second, so the segment holds N - 1 in-betweens.
+/// At most this many steps per segment (33 s at 30 fps).
+inline constexpr int kMaxSegmentFrames = 1000;
+
 struct Segment {
     TweenMethod method = TweenMethod::Similarity;
     int frames = 10;
@@ -68,8 +71,8 @@ struct Animation {
     std::optional<Fisheye> fisheye;
 };
 
-/// Checks the structure: >= 2 keyframes, one segment per pair, frames >= 1, positive size and
-/// fps, hold >= 0, lod runs of successive in-range indices with one vote each in [0, 1] and no
+/// Checks the structure: >= 2 keyframes, one segment per pair, frames in [1, kMaxSegmentFrames],
+/// fps in [1, 240], holds in [0, 3600] s, positive size, lod runs of successive in-range indices with one vote each in [0, 1] and no
 /// overlap, fisheye focus in range and distortion >= 0. Throws InputError "<what>: <field>: ...".
 void validate(const Animation& animation, const std::string& what);
 
