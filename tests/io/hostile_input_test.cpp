@@ -9,6 +9,7 @@
 #include "io_test_files.h"
 #include "test_paths.h"
 #include "tfs/io/volume_io.h"
+#include "tfs/tf/tf_io.h"
 #include "vtk_test_images.h"
 
 namespace tfs {
@@ -84,6 +85,26 @@ TEST(HostileNrrd, NonFiniteOriginAndAbsurdSpacingAreRefused) {
             "\n",
         data);
     test::expectInputError(dir / "tiny.nrrd", "spacing 1e-20");
+}
+
+TEST(HostileNrrd, AHeaderLineOfMegabytesIsNotReadIntoMemory) {
+    // The magic, then 3 MB without a newline: refused after the first MiB.
+    const auto path = test::scratchDir() / "nul.nhdr";
+    test::writeFile(path, "NRRD0004\n", std::vector<unsigned char>(3 << 20, 0));
+    test::expectInputError(path, "no blank line in the first 1 MiB");
+}
+
+TEST(HostileJson, ATransferFunctionFileOfGigabytesIsRefusedUnread) {
+    // A sparse 100 MiB file: refused from its size, nothing read.
+    const auto path = test::scratchDir() / "huge.json";
+    test::writeFile(path, "[");
+    std::filesystem::resize_file(path, 100u << 20);
+    try {
+        (void)loadTransferFunction(path);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("at most 64 MiB"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

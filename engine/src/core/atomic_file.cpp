@@ -69,11 +69,16 @@ void checkWritable(const std::filesystem::path& path) {
     fs::remove(probe, ec);
 }
 
-std::string readFile(const std::filesystem::path& path) {
+std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path.string(), "file not found");
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path.string(), "is a folder, expected a file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > maxBytes)
+        throw InputError(path.string(), "is " + std::to_string(size >> 20) +
+                                            " MiB; a file of this kind holds at most " +
+                                            std::to_string(maxBytes >> 20) + " MiB");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string(), "cannot be read (permissions?)");
     std::ostringstream ss;

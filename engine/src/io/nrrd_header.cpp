@@ -145,19 +145,47 @@ RawFields readFields(const fs::path& path, NrrdHeader& header, bool& sawBlankLin
     in.read(magic, sizeof magic);
     if (!in || std::string(magic, 7) != "NRRD000")
         throw InputError(file, "is not a NRRD file (no 'NRRD000x' magic on the first line)");
-    std::string line;
-    std::getline(in, line);
+    // At most the first 1 MiB is read, in one go: a header line of gigabytes (no newline) must
+    // not be read into memory to find out.
+    in.seekg(0);
+    std::string head(kMaxHeaderBytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
     RawFields fields;
     sawBlankLine = false;
-    while (std::getline(in, line)) {
+    std::size_t pos = head.find('\n');  // past the magic line
+    if (pos == std::string::npos)
+        throw InputError(file, "NRRD header has no end (no blank line in the first 1 MiB)");
+    ++pos;
+    while (true) {
+        const std::size_t end = head.find('\n', pos);
+        if (end == std::string::npos) {
+            if (head.size() >= kMaxHeaderBytes)
+                throw InputError(file, "NRRD header has no end (no blank line in the first 1 MiB)");
+            // A detached header may end at the end of the file without a blank line.
+            if (pos < head.size()) {
+                std::string line = head.substr(pos);
+                if (!line.empty() && line.back() == '\r') line.pop_back();
+                if (!line.empty() && line[0] != '#') {
+                    const auto colon = line.find(':');
+                    if (colon == std::string::npos)
+                        throw InputError(file,
+                                         "malformed NRRD header line '" + line.substr(0, 60) + "'");
+                    if (line.find(":=") != colon)
+                        fields.values[lowerCase(trim(line.substr(0, colon)))] =
+                            trim(line.substr(colon + 1));
+                }
+            }
+            break;
+        }
+        std::string line = head.substr(pos, end - pos);
+        pos = end + 1;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) {
             sawBlankLine = true;
-            header.dataOffset = static_cast<std::uintmax_t>(in.tellg());
+            header.dataOffset = pos;
             break;
         }
-        if (static_cast<std::size_t>(in.tellg()) > kMaxHeaderBytes)
-            throw InputError(file, "NRRD header has no end (no blank line in the first 1 MiB)");
         if (line[0] == '#') continue;
         const auto keyValue = line.find(":=");
         const auto colon = line.find(':');
