@@ -3,9 +3,14 @@
 // the frames strictly in order.
 #include "tfs/export/pipeline.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -29,9 +34,20 @@ int removeStaleTemporaries(const std::filesystem::path& out, std::chrono::second
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string name = it->path().filename().string();
         if (name.rfind(prefix, 0) != 0) continue;
+        // ".NAME.tmp-<pid>-<random>": a leftover of a process that is gone goes at once (a
+        // kill -9 leaves one); one whose process still runs stays; an older name, by its age.
+        const std::string rest = name.substr(prefix.size());
+        const std::size_t dash = rest.find('-');
+        bool dead = false, alive = false;
+        if (dash != std::string::npos && dash > 0 && rest.find_first_not_of("0123456789") == dash) {
+            const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+            if (pid == getpid()) continue;  // this export's own
+            dead = pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+            alive = !dead;
+        }
         std::error_code timeError;
         const auto written = fs::last_write_time(it->path(), timeError);
-        if (timeError || now - written < minAge) continue;
+        if (alive || (!dead && (timeError || now - written < minAge))) continue;
         std::error_code ignored;
         if (fs::remove_all(it->path(), ignored) > 0) ++removed;
     }

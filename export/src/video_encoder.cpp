@@ -2,6 +2,8 @@
 // and its output handling: a temporary file or folder beside the target, renamed at finish().
 #include "tfs/export/video_encoder.h"
 
+#include <unistd.h>
+
 extern "C" {
 #include <libavutil/rational.h>
 }
@@ -30,12 +32,15 @@ constexpr CodecName kCodecs[] = {
     {Codec::Gif, "gif", ".gif"},   {Codec::PngSequence, "png", ""},
 };
 
-// ".<name>.tmp-<random>" beside `path`: the same file system, so the final rename is atomic.
+// ".<name>.tmp-<pid>-<random>" beside `path`: the same file system, so the final rename is
+// atomic; the process id lets a later run tell a dead process's leftover from a live export.
 fs::path temporaryBeside(const fs::path& path) {
     std::random_device rd;
     std::string name = ".";
     name += path.filename().string();
     name += ".tmp-";
+    name += std::to_string(getpid());
+    name += "-";
     name += std::to_string(rd() % 1'000'000);
     return (path.parent_path().empty() ? fs::path(".") : path.parent_path()) / name;
 }

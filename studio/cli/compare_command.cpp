@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.h"
+#include "interrupt.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/export/comparison.h"
@@ -24,6 +25,7 @@ struct CompareArgs {
 
 void run(const CompareArgs& a) {
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;
     timeline::SequenceOptions& options = run.options;

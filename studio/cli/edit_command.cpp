@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli_common.h"
+#include "interrupt.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/edit/edit_report.h"
@@ -62,6 +63,7 @@ void run(const EditArgs& a) {
     // On a terminal the progress line updates in place; in a log, one line every 10 generations.
     const bool tty = isatty(fileno(stderr));
     const EditResult r = runEdit(volume, req, [&](const Progress& p) {
+        if (interrupted()) return false;
         if (a.quiet) return true;
         if (tty)
             std::fprintf(stderr, "\rgeneration %3d  best energy %.4f  mean %.4f  evaluations %ld ",

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "cli_common.h"
+#include "interrupt.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/export/pipeline.h"
@@ -39,7 +40,8 @@ video::Codec chooseCodec(const ExportArgs& a) {
 }
 
 video::ProgressCallback progressPrinter(bool quiet) {
-    if (quiet) return {};
+    // A Ctrl+C cancels at the next frame: the encoder then removes its temporary file.
+    if (quiet) return [](const video::Progress&) { return !interrupted(); };
     // On a terminal the line updates in place; in a log, one line per tenth of the frames.
     const bool tty = isatty(fileno(stderr));
     return [tty](const video::Progress& p) {
@@ -51,7 +53,7 @@ video::ProgressCallback progressPrinter(bool quiet) {
             std::fprintf(stderr, "encoding frame %d / %d, %.0f s, ETA %.0f s\n", p.done, p.total,
                          p.elapsedSeconds, p.etaSeconds);
         if (tty && p.done == p.total) std::fprintf(stderr, "\n");
-        return true;
+        return !interrupted();
     };
 }
 
@@ -76,6 +78,7 @@ void run(ExportArgs& a) {
     a.choices.outDir = folder.string();
 
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    run.options.tween.keepGoing = [] { return !interrupted(); };
     timeline::Animation& animation = run.animation;
     // The project's fps times the animation (an in-between shows for one period of it); --fps
     // is only the video's frame rate, so a faster rate repeats frames and keeps the timing.

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli_common.h"
+#include "interrupt.h"
 #include "tfs/core/error.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
     // process avoids a page fault storm (measured: up to 3x slower similarity at 512 px).
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    tfs::cli::installInterruptHandlers();
     CLI::App app{"tfstudio-cli: design transfer functions by editing rendered images"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "tfstudio 0.1.0");

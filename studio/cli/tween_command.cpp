@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli_common.h"
+#include "interrupt.h"
 #include "tfs/core/error.h"
 #include "tfs/timeline/export.h"
 #include "tfs/timeline/lod.h"
@@ -20,6 +21,7 @@ struct TweenArgs {
 
 void run(const TweenArgs& a) {
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;
     const timeline::SequenceOptions& options = run.options;

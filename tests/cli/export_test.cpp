@@ -23,6 +23,43 @@ class ExportCli : public CliTest {
     std::string base() { return "export " + quote(project()) + " -q --preset ultrafast"; }
 };
 
+TEST_F(ExportCli, CtrlCCancelsLeavingNoTemporaryBehind) {
+    // A long export (1000 frames at 256 px), interrupted after 1.5 s: exit 130, no video and
+    // no temporary file beside it (the encoder removes it on the way out).
+    const fs::path volume = sphere(20);
+    tf("interior.json", kInteriorTf);
+    tf("edge.json", kEdgeTf);
+    const fs::path p = dir_ / "long.json";
+    writeText(p, R"({"version": 1, "volume": ")" + volume.filename().string() + R"(",
+        "size": [256, 256], "fps": 30,
+        "keyframes": [{"tf": "interior.json"}, {"tf": "edge.json"}],
+        "segments": [{"method": "linear", "frames": 1000}]})");
+    const fs::path out = dir_ / "long.mp4";
+    const std::string command = "timeout --preserve-status -s INT 1.5 " +
+                                quote(std::string(TFS_CLI_PATH)) + " export " + quote(p) + " -o " +
+                                quote(out) + " -q --no-cache --preset ultrafast " +
+                                "</dev/null >/dev/null 2>" + quote(dir_ / "_capture" / "ctrlc");
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130) << readText(dir_ / "_capture" / "ctrlc");
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir_))
+        EXPECT_EQ(e.path().filename().string().find(".long.mp4.tmp"), std::string::npos)
+            << "left behind: " << e.path();
+}
+
+TEST_F(ExportCli, ALeftoverOfAKilledExportIsSweptByTheNextRun) {
+    // kill -9 leaves ".NAME.tmp-<pid>-<n>"; the next export removes it when that process is
+    // gone, however young the file (no live process has this pid: it exceeds pid_max).
+    const fs::path out = dir_ / "out.mp4";
+    const fs::path stale = dir_ / ".out.mp4.tmp-2147483000-17";
+    writeText(stale, "partial");
+    const RunResult r = run(base() + " -o " + quote(out));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(stale));
+}
+
 TEST_F(ExportCli, UnknownCodecIsRejected) {
     const fs::path out = dir_ / "out.mp4";
     expectBadInput(run(base() + " -o " + quote(out) + " --codec mpeg1"), "--codec", out);

@@ -127,6 +127,7 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     if (segment.method != TweenMethod::Similarity) {
         const bool ot = segment.method == TweenMethod::OptimalTransport;
         for (int i = 1; i < n; ++i) {
+            if (options.keepGoing && !options.keepGoing()) throw Cancelled();
             Frame f = frameAt(i);
             f.tf = ot ? transport(p1.tf, p2.tf, f.alpha) : lerp(p1.tf, p2.tf, f.alpha);
             f.image = tfs::render(volume, f.tf, f.camera, render);
@@ -178,7 +179,11 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     TransferFunction prevTf = blendForm(p1, p2, false);
     double prevS1 = 1.0, prevS2 = out.floor2;
     Image prevImage = k1;
+    const ProgressCallback keepGoing = [&](const Progress&) {
+        return !options.keepGoing || options.keepGoing();
+    };
     for (int i = 1; i < n; ++i) {
+        if (options.keepGoing && !options.keepGoing()) throw Cancelled();
         Frame f = frameAt(i);
         const double a1 = 1.0 - f.alpha, a2 = f.alpha;
         if (options.mapTargets) {
@@ -202,13 +207,13 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
             return termSimilarity(r, 0) > prevS1 + options.monotoneTolerance ||
                    termSimilarity(r, 1) < prevS2 - options.monotoneTolerance;
         };
-        EditResult r = runEdit(volume, req);
+        EditResult r = runEdit(volume, req, keepGoing);
         f.note = "solved";
         if (violates(r)) {
             req.coherenceWeight = 4.0 * std::max(options.coherenceWeight, 0.25);
             req.coherenceTo = prevTf;
             req.warmStart = {prevTf};
-            EditResult again = runEdit(volume, req);
+            EditResult again = runEdit(volume, req, keepGoing);
             if (!violates(again)) {
                 r = std::move(again);
                 f.note = "re-solved";

@@ -5,6 +5,7 @@
 // order with a warm start and a coherence term, a monotonicity check, and a content-hash cache.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct TweenOptions {
     /// the next before the frame is re-solved (coherence x 4), then held at the previous frame.
     double monotoneTolerance = 0.02;
     std::filesystem::path cacheDir;  ///< where solved segments are kept; empty = no cache
+    /// Asked before every in-between and between the generations of its search; false cancels
+    /// (tweenSegment throws Cancelled, writing nothing to the cache). Empty = never cancelled.
+    std::function<bool()> keepGoing;
     /// Identity of the volume in the cache key (e.g. path, size and mtime of the file).
     std::string volumeKey;
 };
