@@ -76,6 +76,17 @@ void run(ExportArgs& a) {
     const std::filesystem::path cache =
         a.cache.empty() ? folder / ".tfs-cache" : std::filesystem::path(a.cache);
     a.choices.outDir = folder.string();
+    if (!a.choices.noCache) {
+        // Before the tween, not after it: a cache that cannot be a writable folder is bad input.
+        std::error_code ec;
+        if (std::filesystem::exists(cache, ec) && !std::filesystem::is_directory(cache, ec))
+            throw InputError("--cache", cache.string() + " exists and is not a folder");
+        std::filesystem::create_directories(cache, ec);
+        if (ec)
+            throw InputError("--cache", "cannot create the cache folder " + cache.string() + " (" +
+                                            ec.message() + ")");
+        flagged("--cache", [&] { checkWritable(cache / ".tfs-probe"); });
+    }
 
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
     run.options.tween.keepGoing = [] { return !interrupted(); };

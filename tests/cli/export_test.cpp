@@ -60,6 +60,15 @@ TEST_F(ExportCli, ALeftoverOfAKilledExportIsSweptByTheNextRun) {
     EXPECT_FALSE(fs::exists(stale));
 }
 
+TEST_F(ExportCli, ACacheThatCannotBeAFolderIsBadInputBeforeAnyWork) {
+    const fs::path out = dir_ / "out.mp4";
+    writeText(dir_ / "file", "not a folder");
+    expectBadInput(run(base() + " -o " + quote(out) + " --cache " + quote(dir_ / "file")),
+                   "--cache", out);
+    expectBadInput(run(base() + " -o " + quote(out) + " --cache " + quote(dir_ / "file" / "sub")),
+                   "--cache", out);
+}
+
 TEST_F(ExportCli, UnknownCodecIsRejected) {
     const fs::path out = dir_ / "out.mp4";
     expectBadInput(run(base() + " -o " + quote(out) + " --codec mpeg1"), "--codec", out);
