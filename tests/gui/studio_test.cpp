@@ -27,6 +27,7 @@
 #include "message_bar.h"
 #include "render_controller.h"
 #include "screenshot_tour.h"
+#include "segment_table.h"
 #include "selection_canvas.h"
 #include "source_slot_widget.h"
 #include "studio_model.h"
@@ -106,6 +107,8 @@ void StudioTest::initTestCase() {
     QSettings().clear();
     QVERIFY(scratch_.isValid());
     window_ = std::make_unique<MainWindow>();
+    // No one answers a message box here: reopening and quitting drop what was not saved.
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
     window_->resize(1200, 800);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -209,8 +212,11 @@ void StudioTest::rectangleFuseChangesTheTargetAndUndoRevertsIt() {
 
 void StudioTest::cancelLeavesTheTargetAlone() {
     StudioModel* model = window_->model();
-    model->editSettings().generations = 500;
+    // A search that would run for minutes: no stall rule, and generations far beyond what the
+    // engine gets through before the click (a converged population is mostly cache hits).
+    model->editSettings().generations = 100000;
     model->editSettings().population = 12;
+    model->editSettings().stallGenerations = 0;
     const std::string before = text(model->targetTf());
     const int undoCount = model->undoStack()->count();
     EditWorkspace* ws = window_->editWorkspace();
@@ -224,6 +230,7 @@ void StudioTest::cancelLeavesTheTargetAlone() {
     QCOMPARE(text(model->targetTf()), before);
     QCOMPARE(model->undoStack()->count(), undoCount);
     model->editSettings().generations = 4;
+    model->editSettings().stallGenerations = EditSettings{}.stallGenerations;
 }
 
 void StudioTest::scissorsAndLazySnappingSelect() {
@@ -372,7 +379,7 @@ void StudioTest::tweensTwoKeyframes() {
     TimelineModel* timeline = window_->timeline();
     TimelinePanel* panel = window_->timelinePanel();
     window_->tabs()->setCurrentWidget(panel);
-    timeline->frameSize = 64;
+    timeline->setFrameSize(64);
     model->setTargetTf(model->sources()[0].tf);
     panel->addTargetAsKeyframe();
     model->setTargetTf(model->sources()[1].tf);

@@ -9,6 +9,9 @@
 #include <QVBoxLayout>
 #include <QtCharts>
 #include <QtConcurrent>
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 
 #include "event_wait.h"
 #include "method_names.h"
@@ -32,12 +35,29 @@ QChartView* makeChartView(const QString& title, QWidget* parent) {
     return view;
 }
 
-/// One line per metric over the frame index.
-QLineSeries* series(const QString& name, const std::vector<double>& values) {
+/// One colour per compared method, in kComparedMethods order (the comparison video's).
+QColor methodColour(std::size_t run) {
+    static const QColor colours[] = {{230, 120, 0}, {0, 150, 60}, {120, 0, 180}};
+    return colours[run % std::size(colours)];
+}
+
+/// One line per metric over the frame index; a target is dashed.
+QLineSeries* series(const QString& name, const std::vector<double>& values, const QColor& colour,
+                    bool dashed = false) {
     auto* s = new QLineSeries;
     s->setName(name);
+    QPen pen(colour, 2);
+    if (dashed) pen.setStyle(Qt::DashLine);
+    s->setPen(pen);
     for (std::size_t i = 0; i < values.size(); ++i) s->append(double(i), values[i]);
     return s;
+}
+
+bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i] - b[i]) > 1e-12) return false;
+    return true;
 }
 
 void setSeries(QChartView* view, const std::vector<QLineSeries*>& lines, const QString& yTitle) {
@@ -62,7 +82,7 @@ ComparisonPanel::ComparisonPanel(StudioModel* studio, TimelineModel* timeline, Q
       summary_(new QLabel(this)),
       scrub_(new QSlider(Qt::Horizontal, this)),
       changeChart_(makeChartView(tr("Change between frames (mean ΔE, CIELAB)"), this)),
-      rampChart_(makeChartView(tr("Similarity to the first keyframe"), this)) {
+      rampChart_(makeChartView(tr("S to the segment's first keyframe, and the S aimed at"), this)) {
     busy_->setRange(0, 1);
     busy_->setValue(0);
     scrub_->setEnabled(false);
@@ -94,11 +114,22 @@ ComparisonPanel::ComparisonPanel(StudioModel* studio, TimelineModel* timeline, Q
     layout->addWidget(scrub_);
     layout->addWidget(summary_);
     connect(run_, &QPushButton::clicked, this, &ComparisonPanel::compare);
+    connect(studio_, &StudioModel::cleared, this, &ComparisonPanel::clear);
     connect(scrub_, &QSlider::valueChanged, this, &ComparisonPanel::showFrame);
 }
 
 ComparisonPanel::~ComparisonPanel() {
     processEventsWhile([this] { return running_; });
+}
+
+void ComparisonPanel::clear() {
+    ++generation_;
+    result_.reset();
+    setSeries(changeChart_, {}, tr("ΔE"));
+    setSeries(rampChart_, {}, tr("S"));
+    summary_->clear();
+    scrub_->setEnabled(false);
+    for (ViewportWidget* view : views_) view->setImage({});
 }
 
 bool ComparisonPanel::compare() {
@@ -118,36 +149,39 @@ bool ComparisonPanel::compare() {
     run_->setEnabled(false);
     busy_->setRange(0, 0);  // indeterminate: the tweener reports no progress of its own
     QPointer<ComparisonPanel> self(this);
-    (void)QtConcurrent::run([self, volume = studio_->volume(), animation, options]() mutable {
-        lowerThreadPriority();
-        auto result = std::make_shared<ComparisonResult>();
-        QString error;
-        try {
-            for (timeline::TweenMethod method : kComparedMethods) {
-                ComparisonRun run;
-                run.method = method;
-                options.method = method;
-                run.sequence = timeline::tweenAnimation(*volume, animation, options);
-                run.metrics = timeline::measure(run.sequence);
-                result->runs.push_back(std::move(run));
+    const quint64 generation = generation_;
+    (void)QtConcurrent::run(
+        [self, volume = studio_->volume(), animation, options, generation]() mutable {
+            lowerThreadPriority();
+            auto result = std::make_shared<ComparisonResult>();
+            QString error;
+            try {
+                for (timeline::TweenMethod method : kComparedMethods) {
+                    ComparisonRun run;
+                    run.method = method;
+                    options.method = method;
+                    run.sequence = timeline::tweenAnimation(*volume, animation, options);
+                    run.metrics = timeline::measure(run.sequence);
+                    result->runs.push_back(std::move(run));
+                }
+            } catch (const std::exception& e) {
+                error = QString::fromStdString(e.what());
             }
-        } catch (const std::exception& e) {
-            error = QString::fromStdString(e.what());
-        }
-        QMetaObject::invokeMethod(self, [self, result, error] {
-            if (!self) return;
-            self->running_ = false;
-            self->run_->setEnabled(true);
-            self->busy_->setRange(0, 1);
-            self->busy_->setValue(1);
-            if (!error.isEmpty()) {
-                emit self->studio_->error(error);
-                return;
-            }
-            self->result_ = result;
-            self->showResult();
+            QMetaObject::invokeMethod(self, [self, result, error, generation] {
+                if (!self) return;
+                self->running_ = false;
+                self->run_->setEnabled(true);
+                self->busy_->setRange(0, 1);
+                self->busy_->setValue(1);
+                if (generation != self->generation_) return;  // made for the project before
+                if (!error.isEmpty()) {
+                    emit self->studio_->error(error);
+                    return;
+                }
+                self->result_ = result;
+                self->showResult();
+            });
         });
-    });
     return true;
 }
 
@@ -160,23 +194,45 @@ void ComparisonPanel::showResult() {
     };
     auto lab = [](const timeline::FrameMetrics& f) { return f.labChange; };
     auto s1 = [](const timeline::FrameMetrics& f) { return f.s1; };
-    auto ideal = [](const timeline::FrameMetrics& f) { return f.ideal1; };
-    std::vector<QLineSeries*> change, ramps;
+    auto target1 = [](const timeline::FrameMetrics& f) { return f.target1; };
+    // Methods whose frames aimed at the same S (linear and optimal transport: the plain ramp)
+    // share one target line.
+    struct TargetLine {
+        std::vector<double> values;
+        QStringList methods;
+        QColor colour;
+    };
+    std::vector<TargetLine> targetLines;
+    std::vector<QLineSeries*> change, similarity;
     QStringList uniformity, targets;
     int n = r.runs.empty() ? 0 : int(r.runs[0].sequence.frames.size());
-    for (const ComparisonRun& run : r.runs) {
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+        const ComparisonRun& run = r.runs[i];
         const QString name = methodName(run.method).toLower();
-        change.push_back(series(name, column(run.metrics, lab)));
-        ramps.push_back(series(name, column(run.metrics, s1)));
+        change.push_back(series(name, column(run.metrics, lab), methodColour(i)));
+        similarity.push_back(
+            series(tr("%1 S").arg(name), column(run.metrics, s1), methodColour(i)));
+        std::vector<double> aimed = column(run.metrics, target1);
+        auto same = std::find_if(targetLines.begin(), targetLines.end(),
+                                 [&](const TargetLine& t) { return sameValues(t.values, aimed); });
+        if (same != targetLines.end())
+            same->methods << name;
+        else
+            targetLines.push_back({std::move(aimed), {name}, methodColour(i).lighter(140)});
         uniformity << QString("%1 %2").arg(name).arg(run.metrics.nonUniformity, 0, 'f', 3);
         targets << QString("%1 %2").arg(name).arg(run.metrics.meanTargetError, 0, 'f', 3);
         n = std::min(n, int(run.sequence.frames.size()));
     }
-    if (!r.runs.empty()) ramps.push_back(series(tr("ideal"), column(r.runs[0].metrics, ideal)));
+    for (const TargetLine& t : targetLines)
+        similarity.push_back(
+            series(tr("target: %1").arg(t.methods.join(", ")), t.values, t.colour, true));
     setSeries(changeChart_, change, tr("ΔE"));
-    setSeries(rampChart_, ramps, tr("S"));
-    summary_->setText(tr("Non-uniformity (CV of ΔE, lower is smoother): %1. Mean |S - target|: %2.")
-                          .arg(uniformity.join(", "), targets.join(", ")));
+    setSeries(rampChart_, similarity, tr("S"));
+    summary_->setText(
+        tr("Non-uniformity (CV of the ΔE between frames, lower is smoother): %1. "
+           "Mean |S - target| over the in-betweens, S to both keyframes of their segment against "
+           "the S each frame aimed at (the chart's dashed lines, for the first keyframe): %2.")
+            .arg(uniformity.join(", "), targets.join(", ")));
     scrub_->setEnabled(n > 0);
     scrub_->setRange(0, std::max(0, n - 1));
     scrub_->setValue(n / 2);

@@ -1,7 +1,9 @@
 #pragma once
 // The comparison view: the timeline's keyframes tweened by linear TF interpolation, by optimal
-// transport and by similarity side by side, with their smoothness curves (frame-to-frame change
-// in CIELAB and the similarity to the first keyframe against its ideal ramp) in Qt Charts.
+// transport and by similarity side by side, with their smoothness curves in Qt Charts: the
+// frame-to-frame change in CIELAB, and each frame's similarity S to its segment's first
+// keyframe beside the S that frame aimed at (similarity tweens aim at targets mapped onto the
+// reachable range; the others at the plain ramp), the distance the summary averages.
 #include <QWidget>
 #include <array>
 #include <memory>
@@ -47,6 +49,13 @@ class ComparisonPanel : public QWidget {
     [[nodiscard]] const ComparisonResult* result() const { return result_.get(); }
     [[nodiscard]] QSlider* scrubber() const { return scrub_; }
     [[nodiscard]] const std::vector<ViewportWidget*>& views() const { return views_; }
+    [[nodiscard]] QChartView* changeChart() const { return changeChart_; }
+    /// S per method and the targets its frames aimed at (series named "<method> S" and
+    /// "target: <methods>").
+    [[nodiscard]] QChartView* similarityChart() const { return rampChart_; }
+    [[nodiscard]] QLabel* summary() const { return summary_; }
+    /// Forgets the result (another project was opened); a comparison still running is dropped.
+    void clear();
 
   private:
     void showResult();
@@ -63,6 +72,7 @@ class ComparisonPanel : public QWidget {
     QChartView* rampChart_;
     std::shared_ptr<const ComparisonResult> result_;
     bool running_ = false;
+    quint64 generation_ = 0;  ///< bumped by clear(): a run started before it is stale
 };
 
 }  // namespace tfs::gui

@@ -57,6 +57,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     size_->setRange(32, 512);
     size_->setValue(model_->editSettings().size);
     size_->setSuffix(tr(" px"));
+    // Each size re-renders every source: typing 256 must not render at 2 and 25 on the way.
+    size_->setKeyboardTracking(false);
     generations_->setRange(1, 1000);
     generations_->setValue(model_->editSettings().generations);
     cancel_->setEnabled(false);
@@ -120,6 +122,10 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     connect(bestView, &QPushButton::clicked, this, &EditWorkspace::bestViewpoint);
     connect(cancel_, &QPushButton::clicked, runner_, &EditRunner::cancel);
     connect(size_, &QSpinBox::valueChanged, model_, &StudioModel::setEditSize);
+    connect(model_, &StudioModel::editSizeChanged, this, [this](int size) {
+        const QSignalBlocker block(size_);
+        size_->setValue(size);
+    });
     connect(generations_, &QSpinBox::valueChanged, this,
             [this](int v) { model_->editSettings().generations = v; });
     connect(viewport_, &ViewportWidget::cameraEdited, renders_,
@@ -132,6 +138,14 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
         if (i < int(slots_.size())) slots_[i]->refresh();
     });
     connect(model_, &StudioModel::historyChanged, this, &EditWorkspace::rebuildHistory);
+    // Another project: the last edit's outcome belonged to the one before.
+    connect(model_, &StudioModel::cleared, this, [this] {
+        progress_->setRange(0, 1);
+        progress_->setValue(0);
+        progress_->resetFormat();
+        status_->clear();
+        preview_ = QImage();
+    });
     connect(history_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) {
         const int i = history_->row(item);
         if (i >= 0 && i < int(model_->history().size()))
@@ -269,8 +283,10 @@ void EditWorkspace::runEdit() {
         QStringList ops;
         for (const EditOperation& op : request.operations) ops << toString(op.op);
         runningOps_ = ops.join('+');
-        progress_->setRange(0, request.optimizerSettings.maxGenerations);
+        runningGenerations_ = request.optimizerSettings.maxGenerations;
+        progress_->setRange(0, runningGenerations_);
         progress_->setValue(0);
+        progress_->resetFormat();
         status_->setText(tr("searching..."));
         setRunning(runner_->start(model_->volume(), std::move(request)));
     } catch (const Error& e) {
@@ -280,12 +296,27 @@ void EditWorkspace::runEdit() {
 
 void EditWorkspace::onFinished(std::shared_ptr<const EditResult> result) {
     setRunning(false);
+    // The stall rule may end the search before the generations asked for: the bar ends at the
+    // generations run and the line says why, instead of jumping to 100 %.
+    const bool early = result->generations < runningGenerations_;
+    QString reason = QString::fromStdString(result->stopReason);
+    const QString convergedPrefix = QStringLiteral("converged: ");
+    if (reason.startsWith(convergedPrefix)) reason = reason.mid(convergedPrefix.size());
+    const QString how =
+        early ? tr("converged after %1 of %2 generations (%3)")
+                    .arg(result->generations)
+                    .arg(runningGenerations_)
+                    .arg(reason.isEmpty() ? tr("no reason given") : reason)
+              : tr("%1 of %2 generations").arg(result->generations).arg(runningGenerations_);
+    progress_->setRange(0, std::max(1, result->generations));
     progress_->setValue(progress_->maximum());
-    status_->setText(tr("energy %1 (linear %2), %3 generations, %4 s")
+    if (early) progress_->setFormat(tr("converged at %v generations"));
+    status_->setText(tr("%1; energy %2 (linear %3), %4 s")
+                         .arg(how)
                          .arg(result->energy, 0, 'f', 4)
                          .arg(result->linear.energy, 0, 'f', 4)
-                         .arg(result->generations)
                          .arg(result->seconds, 0, 'f', 1));
+    status_->setToolTip(QString::fromStdString(result->stopReason));
     // Per source: S and, for fuse and blend, its share of what reaches the screen (energy.h).
     std::map<int, QStringList> lines;
     for (const TermReport& t : result->terms) {

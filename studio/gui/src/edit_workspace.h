@@ -32,6 +32,10 @@ class EditWorkspace : public QWidget {
     [[nodiscard]] QPushButton* runButton() const { return run_; }
     [[nodiscard]] QPushButton* cancelButton() const { return cancel_; }
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
+    /// The line under the progress bar: the search's progress, then how and why it ended.
+    [[nodiscard]] QLabel* statusLabel() const { return status_; }
+    [[nodiscard]] QSpinBox* editSizeBox() const { return size_; }
+    [[nodiscard]] QSpinBox* generationsBox() const { return generations_; }
     [[nodiscard]] QListWidget* historyStrip() const { return history_; }
     [[nodiscard]] EditRunner* runner() const { return runner_; }
     [[nodiscard]] const QImage& previewImage() const { return preview_; }
@@ -68,6 +72,7 @@ class EditWorkspace : public QWidget {
     QSpinBox* generations_;
     QImage preview_;
     QString runningOps_;                          ///< "fuse+delete": names the undo step
+    int runningGenerations_ = 0;                  ///< the generations asked for
     std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot
 };
 

@@ -20,6 +20,7 @@
 #include "studio_model.h"
 #include "tfs/core/error.h"
 #include "tfs/export/pipeline.h"
+#include "tfs/timeline/export.h"
 #include "timeline_model.h"
 #include "worker_priority.h"
 
@@ -44,10 +45,10 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
     setMinimumWidth(440);
     codec_->addItems({"h264", "h265", "vp9", "prores", "gif", "png"});
     size_->setRange(16, 4096);
-    size_->setValue(timeline_->frameSize);
+    size_->setValue(timeline_->frameSize());
     size_->setSuffix(tr(" px"));
-    fps_->setRange(1, 120);
-    fps_->setValue(timeline_->fps);
+    fps_->setRange(1, 240);  // as a project's and the command line's --fps
+    fps_->setValue(timeline_->fps());
     crf_->setRange(0, 51);
     crf_->setValue(18);
     crf_->setToolTip(tr("Quality (CRF) for h264, h265 and vp9: lower is better"));
@@ -78,6 +79,11 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
     connect(browse, &QToolButton::clicked, this, &ExportDialog::browse);
     connect(export_, &QPushButton::clicked, this, &ExportDialog::startExport);
     connect(cancel_, &QPushButton::clicked, this, &ExportDialog::cancelExport);
+    // The project's size and rate are the export's starting point (an opened project's too).
+    connect(timeline_, &TimelineModel::settingsChanged, this, [this] {
+        size_->setValue(timeline_->frameSize());
+        fps_->setValue(timeline_->fps());
+    });
 }
 
 ExportDialog::~ExportDialog() {
@@ -115,7 +121,7 @@ bool ExportDialog::startExport() {
         const timeline::Animation animation = timeline_->toAnimation(*studio_);
         timeline::Sequence sequence;
         sequence.frames = timeline_->frames();
-        const std::vector<double> durations = timeline_->displayDurations();
+        const std::vector<double> durations = timeline::frameDurations(animation, sequence);
         video::ExportSettings settings;
         settings.encoder.codec = video::parseCodec(codec_->currentText().toStdString(), "codec");
         settings.encoder.width = settings.encoder.height = size_->value();

@@ -35,6 +35,8 @@ class ExportDialog : public QDialog {
     [[nodiscard]] bool running() const { return running_; }
     [[nodiscard]] QString lastError() const { return lastError_; }
     [[nodiscard]] QProgressBar* progressBar() const { return progress_; }
+    [[nodiscard]] QSpinBox* sizeBox() const { return size_; }
+    [[nodiscard]] QDoubleSpinBox* fpsBox() const { return fps_; }
 
   signals:
     void exported(const QString& path);

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
@@ -25,6 +26,7 @@
 #endif
 #include "async_renderer.h"
 #include "message_bar.h"
+#include "modified_tracker.h"
 #include "render_controller.h"
 #include "studio_model.h"
 #include "tf_panel.h"
@@ -61,8 +63,9 @@ MainWindow::MainWindow(QWidget* parent)
       tfPanel_(new TfPanel(model_, renders_, this)),
       timelinePanel_(new TimelinePanel(model_, timeline_, this)),
       comparison_(new ComparisonPanel(model_, timeline_, this)),
-      autosaveTimer_(new QTimer(this)) {
-    setWindowTitle(tr("tfstudio"));
+      autosaveTimer_(new QTimer(this)),
+      modified_(new ModifiedTracker(model_->undoStack(), timeline_, this)) {
+    updateTitle();
     setAcceptDrops(true);
     tabs_->addTab(edit_, tr("&Edit"));
     tabs_->addTab(tfPanel_, tr("&Transfer function"));
@@ -80,9 +83,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(model_, &StudioModel::info, this,
             [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     connect(model_, &StudioModel::volumeChanged, this, [this] {
-        setWindowTitle(tr("tfstudio — %1").arg(QFileInfo(model_->volumePath()).fileName()));
+        updateTitle();
         if (messages_->kind() == MessageBar::Kind::Error) messages_->hide();
     });
+    connect(modified_, &ModifiedTracker::modifiedChanged, this, &MainWindow::updateTitle);
     connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
     autosaveTimer_->start(kAutosaveMs);
     resize(1200, 800);
@@ -134,13 +138,8 @@ void MainWindow::buildMenus() {
                 QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("Projects (*.json)"));
             if (!path.isEmpty()) openProject(path);
         });
-    file->addAction(tr("&Save Project..."), QKeySequence::Save, this, [this] {
-        QString path = projectPath_;
-        if (path.isEmpty())
-            path =
-                QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("Projects (*.json)"));
-        if (!path.isEmpty()) saveProject(path);
-    });
+    file->addAction(tr("&Save Project..."), QKeySequence::Save, this,
+                    &MainWindow::saveCurrentProject);
     [[maybe_unused]] QAction* exportAction =
         file->addAction(tr("&Export Video..."), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
             if (ExportDialog* d = exportDialog()) d->show();
@@ -204,6 +203,49 @@ void MainWindow::openVolume(const QString& path) {
     model_->openVolume(path);
 }
 
+bool MainWindow::isModified() const { return modified_->modified(); }
+
+void MainWindow::updateTitle() {
+    QString name = QFileInfo(projectPath_).fileName();
+    if (name.isEmpty()) name = QFileInfo(model_->volumePath()).fileName();
+    // "[*]" is where Qt shows the modified mark.
+    setWindowTitle(name.isEmpty() ? tr("tfstudio[*]") : tr("tfstudio — %1[*]").arg(name));
+    setWindowModified(modified_->modified());
+}
+
+bool MainWindow::maybeSave(const QString& action) {
+    if (!modified_->modified()) return true;
+    UnsavedAnswer answer = UnsavedAnswer::Cancel;
+    if (unsavedPrompt_) {
+        answer = unsavedPrompt_(action);
+    } else {
+        QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                        tr("The project has unsaved changes."),
+                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+        box.setInformativeText(tr("Save them before %1?").arg(action));
+        box.setDefaultButton(QMessageBox::Save);
+        const int button = box.exec();
+        answer = button == QMessageBox::Save      ? UnsavedAnswer::Save
+                 : button == QMessageBox::Discard ? UnsavedAnswer::Discard
+                                                  : UnsavedAnswer::Cancel;
+    }
+    switch (answer) {
+        case UnsavedAnswer::Save:
+            return saveCurrentProject();
+        case UnsavedAnswer::Discard:
+            return true;
+        default:
+            return false;
+    }
+}
+
+bool MainWindow::saveCurrentProject() {
+    QString path = projectPath_;
+    if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("Projects (*.json)"));
+    return !path.isEmpty() && saveProject(path);
+}
+
 bool MainWindow::openProject(const QString& path) {
     timeline::Animation animation;
     try {
@@ -212,32 +254,49 @@ bool MainWindow::openProject(const QString& path) {
         messages_->showError(QString::fromStdString(e.what()));
         return false;
     }
+    if (!maybeSave(tr("opening %1").arg(QFileInfo(path).fileName()))) return false;
+    // What still runs works for the project being closed: its results must not land in this
+    // one (a merge or a comparison in flight notices by itself and drops its result).
+    edit_->runner()->cancel();
+    timelinePanel_->runner()->cancel();
+    edit_->runner()->wait();
+    timelinePanel_->runner()->wait();
+    renders_->renderer()->waitForIdle();
+    model_->clearDocument();
     model_->setCamera(animation.camera);
     timeline_->setFromAnimation(animation);
-    if (model_->sources().empty())
-        for (const auto& key : animation.keyframes)
-            model_->addSource(key.tf, QString::fromStdString(key.label));
+    for (const auto& key : animation.keyframes)
+        model_->addSource(key.tf, QString::fromStdString(key.label));
     const QString volume = QString::fromStdString(animation.volume.string());
     if (QFileInfo(volume) != QFileInfo(model_->volumePath())) openVolume(volume);
     if (path != recoveryPath()) {
         projectPath_ = path;
         addRecent(path);
+        modified_->markSaved();
+    } else {
+        projectPath_.clear();
+        modified_->markSaved();
+        modified_->markUnsaved();  // a recovered session is in no file yet
     }
+    updateTitle();
     tabs_->setCurrentWidget(timelinePanel_);
     return true;
 }
 
 bool MainWindow::saveProject(const QString& path) {
+    const QString target = QFileInfo(path).suffix().isEmpty() ? path + ".json" : path;
     try {
-        timeline::saveProject(path.toStdString(), timeline_->toAnimation(*model_));
+        timeline::saveProject(target.toStdString(), timeline_->toAnimation(*model_));
     } catch (const std::exception& e) {
         messages_->showError(QString::fromStdString(e.what()));
         return false;
     }
-    if (path != recoveryPath()) {
-        projectPath_ = path;
-        addRecent(path);
-        statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    if (target != recoveryPath()) {
+        projectPath_ = target;
+        addRecent(target);
+        modified_->markSaved();
+        updateTitle();
+        statusBar()->showMessage(tr("Saved %1").arg(target), 5000);
     }
     return true;
 }
@@ -297,6 +356,10 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave(tr("quitting"))) {
+        event->ignore();
+        return;
+    }
     edit_->runner()->cancel();
     // A clean exit leaves nothing to recover.
     QFile::remove(recoveryPath());

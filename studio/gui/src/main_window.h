@@ -1,7 +1,9 @@
 #pragma once
-// The studio window: menus and shortcuts, the message bar, the three workspaces (edit, TF,
-// timeline), drag-and-drop of volumes, TFs and projects, recent files and autosave.
+// The studio window: menus and shortcuts, the message bar, the workspaces (edit, TF, timeline,
+// comparison), drag-and-drop of volumes, TFs and projects, recent files, autosave, and the
+// question before unsaved changes are lost.
 #include <QMainWindow>
+#include <functional>
 
 class QMenu;
 class QTabWidget;
@@ -13,6 +15,7 @@ class ComparisonPanel;
 class EditWorkspace;
 class ExportDialog;
 class MessageBar;
+class ModifiedTracker;
 class RenderController;
 class StudioModel;
 class TfPanel;
@@ -35,13 +38,27 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
     [[nodiscard]] ComparisonPanel* comparisonPanel() const { return comparison_; }
 
+    enum class UnsavedAnswer { Save, Discard, Cancel };
+    /// Asked before unsaved changes would be lost; `action` names what would lose them
+    /// ("opening x.json", "quitting"). The default shows a Save / Discard / Cancel box; tests
+    /// answer it themselves.
+    using UnsavedPrompt = std::function<UnsavedAnswer(const QString& action)>;
+    void setUnsavedPrompt(UnsavedPrompt prompt) { unsavedPrompt_ = std::move(prompt); }
+    /// The document differs from its project file.
+    [[nodiscard]] bool isModified() const;
+
     /// Opens what the file is: a volume, a TF preset (as a source) or a project (.tfsproj or a
     /// project JSON). Errors go to the message bar; the current state stays.
     void openPath(const QString& path);
     void openVolume(const QString& path);
-    /// Returns success; errors go to the message bar and leave the project as it was.
+    /// Replaces the open project (its sources, history and undo steps too), asking first when
+    /// there are unsaved changes. Returns success; errors, or Cancel, leave the project as it was.
     bool openProject(const QString& path);
+    /// Writes the project, adding ".json" to a name without an extension (so that it opens
+    /// again as a project). Returns success; errors go to the message bar.
     bool saveProject(const QString& path);
+    /// The project file last opened or saved (empty before either).
+    [[nodiscard]] QString projectPath() const { return projectPath_; }
     /// The project autosave writes every few minutes (and on demand, e.g. in tests).
     [[nodiscard]] QString recoveryPath() const;
     bool autosave();
@@ -58,6 +75,11 @@ class MainWindow : public QMainWindow {
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void offerRecovery();
+    /// Saves to the project's file, asking for one when there is none; false when not saved.
+    bool saveCurrentProject();
+    /// True when it is fine to go on with `action` (nothing unsaved, saved, or discarded).
+    bool maybeSave(const QString& action);
+    void updateTitle();
 
     StudioModel* model_;
     TimelineModel* timeline_;
@@ -70,6 +92,8 @@ class MainWindow : public QMainWindow {
     ComparisonPanel* comparison_;
     QMenu* recentMenu_ = nullptr;
     QTimer* autosaveTimer_;
+    ModifiedTracker* modified_;
+    UnsavedPrompt unsavedPrompt_;
     QString projectPath_;
     ExportDialog* exportDialog_ = nullptr;
 };

@@ -130,7 +130,7 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
     }
 
     TimelineModel* timeline = window.timeline();
-    timeline->frameSize = 128;
+    timeline->setFrameSize(128);
     timeline->addKeyframe(model->sources()[0].tf, "skin");
     timeline->addKeyframe(*model->targetTf(), "edit");
     timeline->addKeyframe(model->sources()[1].tf, "bone");

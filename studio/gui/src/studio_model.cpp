@@ -5,6 +5,7 @@
 #include <QtConcurrent>
 
 #include "tfs/core/error.h"
+#include "tfs/core/mask_ops.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/tf/tf_io.h"
 #include "undo_commands.h"
@@ -112,16 +113,15 @@ void StudioModel::removeSource(int index) {
 
 void StudioModel::setSourceImage(int index, std::shared_ptr<const Image> image) {
     if (index < 0 || index >= int(sources_.size())) return;
-    SourceSlot& slot = sources_[index];
-    // A mask drawn at another size no longer matches the image it was drawn on.
-    if (slot.mask && image && (slot.mask->width != image->width))
-        slot.mask.reset(), slot.maskCamera.reset();
-    slot.image = std::move(image);
+    // A render asked for before the edit size changed: the one at the new size follows.
+    if (image && (image->width != settings_.size || image->height != settings_.size)) return;
+    sources_[index].image = std::move(image);
     emit sourceChanged(index);
 }
 
 void StudioModel::setSourceMask(int index, std::optional<Mask> mask) {
     if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].drawnMask = mask;
     sources_[index].mask = std::move(mask);
     sources_[index].maskCamera = sources_[index].mask ? std::optional(camera_) : std::nullopt;
     emit sourceChanged(index);
@@ -162,11 +162,23 @@ void StudioModel::setEditSize(int size) {
     if (size == settings_.size) return;
     settings_.size = size;
     for (int i = 0; i < int(sources_.size()); ++i) {
-        sources_[i].image.reset();
-        sources_[i].mask.reset();
-        sources_[i].maskCamera.reset();
+        SourceSlot& slot = sources_[i];
+        slot.image.reset();
+        if (slot.drawnMask) slot.mask = resizeMask(*slot.drawnMask, size, size);
         emit sourceChanged(i);
     }
+    emit editSizeChanged(size);
+}
+
+void StudioModel::clearDocument() {
+    undo_.clear();
+    sources_.clear();
+    history_.clear();
+    target_.reset();
+    emit sourcesChanged();
+    emit historyChanged();
+    emit targetChanged();
+    emit cleared();
 }
 
 void StudioModel::clearThumbnails() {
@@ -183,6 +195,7 @@ EditRequest StudioModel::buildRequest(std::vector<std::vector<int>>* slotIndices
     request.optimizerSettings.maxGenerations = settings_.generations;
     request.optimizerSettings.population = settings_.population;
     request.optimizerSettings.seed = settings_.seed;
+    request.optimizerSettings.stallGenerations = settings_.stallGenerations;
     // One operation per kind, in the order fuse, blend, delete, as the edit spec groups them.
     for (EditOp op : {EditOp::Fuse, EditOp::Blend, EditOp::Delete}) {
         EditOperation operation;

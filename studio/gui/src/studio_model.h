@@ -23,6 +23,9 @@ struct SourceSlot {
     EditOp op = EditOp::Fuse;
     double vote = 1.0;         ///< fuse: V_k; blend: alpha_k
     std::optional<Mask> mask;  ///< at the edit size, drawn in `maskCamera`
+    /// The mask as drawn, at the size it was drawn at: every edit size scales from it, so
+    /// stepping through sizes does not wear the selection down.
+    std::optional<Mask> drawnMask;
     std::optional<Camera> maskCamera;
     std::shared_ptr<const Image> image;  ///< rendered at the edit size from the camera
 };
@@ -38,6 +41,8 @@ struct EditSettings {
     int size = 128;
     int generations = 40;
     int population = 40;
+    /// The search stops early after this many generations without progress (0: never).
+    int stallGenerations = OptimizerSettings{}.stallGenerations;
     std::uint64_t seed = 1;
     std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
 };
@@ -71,6 +76,8 @@ class StudioModel : public QObject {
     void addSource(const TransferFunction& tf, const QString& label);
     void removeSource(int index);
     [[nodiscard]] const std::vector<SourceSlot>& sources() const { return sources_; }
+    /// Takes a source's render; one at another size than the edit size is a stale render and
+    /// is ignored.
     void setSourceImage(int index, std::shared_ptr<const Image> image);
     void setSourceMask(int index, std::optional<Mask> mask);
     void setSourceOp(int index, EditOp op);
@@ -83,8 +90,12 @@ class StudioModel : public QObject {
     void clearThumbnails();
 
     EditSettings& editSettings() { return settings_; }
-    /// Changes the edit size: the source images are re-rendered and their masks dropped.
+    /// Changes the edit size: the source images are re-rendered and their selections scaled to
+    /// the new size.
     void setEditSize(int size);
+    /// Empties the document for another project: sources, selections, target, history and
+    /// undo stack (the volume, camera and edit settings stay). Emits cleared().
+    void clearDocument();
     /// The edit request of the current slots (those with a mask; a blend needs exactly two);
     /// `slotIndices`, when given, receives for every operation and source of the request the
     /// index of the slot it came from. Throws InputError when no source is selected or the
@@ -100,7 +111,9 @@ class StudioModel : public QObject {
     void targetChanged();
     void sourcesChanged();          ///< a slot was added or removed
     void sourceChanged(int index);  ///< one slot's TF, mask, op, vote or image
+    void editSizeChanged(int size);
     void historyChanged();
+    void cleared();
     void error(const QString& message);
     void info(const QString& message);
 

@@ -4,11 +4,16 @@
 
 #include "qt_image.h"
 #include "studio_model.h"
-#include "tfs/timeline/fisheye.h"
+#include "tfs/timeline/export.h"
 
 namespace tfs::gui {
 
 TimelineModel::TimelineModel(QObject* parent) : QObject(parent) {}
+
+void TimelineModel::bump() {
+    ++revision_;
+    emit revisionChanged();
+}
 
 void TimelineModel::addKeyframe(const TransferFunction& tf, const QString& label) {
     timeline::Keyframe key;
@@ -18,26 +23,67 @@ void TimelineModel::addKeyframe(const TransferFunction& tf, const QString& label
     thumbs_.emplace_back();
     // Linear by default: it answers at once; similarity is one click away per segment.
     if (keys_.size() > 1) segments_.push_back({timeline::TweenMethod::Linear, 10});
+    bump();
     emit keyframesChanged();
 }
 
-void TimelineModel::removeKeyframe(int index) {
-    if (index < 0 || index >= int(keys_.size())) return;
+RemovedKeyframe TimelineModel::removeKeyframe(int index) {
+    RemovedKeyframe removed;
+    if (index < 0 || index >= int(keys_.size())) return removed;
+    removed.index = index;
+    removed.key = keys_[index];
+    removed.thumbnail = thumbs_[index];
+    removed.fisheyeFocus = fisheyeFocus_;
+    removed.lod = lod_;
+    removed.frames = sequence_.frames;
     keys_.erase(keys_.begin() + index);
     thumbs_.erase(thumbs_.begin() + index);
-    if (!segments_.empty())
-        segments_.erase(segments_.begin() + std::min<int>(index, int(segments_.size()) - 1));
+    // The last keyframe takes the segment into it, any other the one out of it: the segment
+    // into a middle keyframe then leads to the keyframe after it.
+    if (!segments_.empty()) {
+        removed.segmentIndex = std::min<int>(index, int(segments_.size()) - 1);
+        removed.segment = segments_[removed.segmentIndex];
+        segments_.erase(segments_.begin() + removed.segmentIndex);
+    }
+    if (fisheyeFocus_ > index || fisheyeFocus_ >= int(keys_.size()))
+        fisheyeFocus_ = std::max(0, fisheyeFocus_ - 1);
+    lod_.clear();  // its indices named the old keyframes
+    bump();
     emit keyframesChanged();
+    setFrames({});
+    emit durationsChanged();
+    return removed;
+}
+
+void TimelineModel::restoreKeyframe(const RemovedKeyframe& removed) {
+    if (removed.index < 0 || removed.index > int(keys_.size())) return;
+    keys_.insert(keys_.begin() + removed.index, removed.key);
+    thumbs_.insert(thumbs_.begin() + removed.index, removed.thumbnail);
+    if (removed.segmentIndex >= 0 && removed.segmentIndex <= int(segments_.size()))
+        segments_.insert(segments_.begin() + removed.segmentIndex, removed.segment);
+    fisheyeFocus_ = removed.fisheyeFocus;
+    lod_ = removed.lod;
+    bump();
+    emit keyframesChanged();
+    setFrames(removed.frames);
+    emit durationsChanged();
 }
 
 void TimelineModel::setSegment(int index, const timeline::Segment& segment) {
     if (index < 0 || index >= int(segments_.size())) return;
+    const timeline::Segment& now = segments_[index];
+    if (now.method == segment.method && now.frames == segment.frames &&
+        now.easing == segment.easing)
+        return;
     segments_[index] = segment;
+    bump();
+    emit segmentsChanged();
 }
 
 void TimelineModel::setHold(int index, double seconds) {
     if (index < 0 || index >= int(keys_.size())) return;
     keys_[index].hold = std::max(0.0, seconds);
+    bump();
     emit durationsChanged();
 }
 
@@ -47,15 +93,42 @@ void TimelineModel::setThumbnail(int index, const QImage& image) {
     emit thumbnailChanged(index);
 }
 
+void TimelineModel::setFrameSize(int pixels) {
+    if (pixels == frameSize_) return;
+    frameSize_ = pixels;
+    bump();
+    emit settingsChanged();
+}
+
+void TimelineModel::setFps(double fps) {
+    if (fps == fps_) return;
+    fps_ = fps;
+    bump();
+    emit settingsChanged();
+    emit durationsChanged();
+}
+
+void TimelineModel::setFisheye(int focus, double distortion) {
+    // Without distortion the focus is only the selected keyframe: nothing the file holds.
+    const bool effective =
+        distortion != fisheyeDistortion_ || (focus != fisheyeFocus_ && distortion > 0);
+    fisheyeFocus_ = focus;
+    fisheyeDistortion_ = distortion;
+    if (!effective) return;
+    bump();
+    emit durationsChanged();
+}
+
 timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const {
     timeline::Animation a;
     a.volume = studio.volumePath().toStdString();
     a.camera = studio.camera();
-    a.width = a.height = frameSize;
-    a.fps = fps;
+    a.width = a.height = frameSize_;
+    a.fps = fps_;
     a.keyframes = keys_;
     a.segments = segments_;
-    if (fisheyeDistortion > 0) a.fisheye = timeline::Fisheye{fisheyeFocus, fisheyeDistortion};
+    a.lod = lod_;
+    if (fisheyeDistortion_ > 0) a.fisheye = timeline::Fisheye{fisheyeFocus_, fisheyeDistortion_};
     timeline::validate(a, "timeline");
     return a;
 }
@@ -63,42 +136,37 @@ timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const 
 void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     keys_ = animation.keyframes;
     segments_ = animation.segments;
+    lod_ = animation.lod;
     thumbs_.assign(keys_.size(), QImage());
-    frameSize = animation.width;
-    fps = animation.fps;
-    fisheyeFocus = animation.fisheye ? animation.fisheye->focus : 0;
-    fisheyeDistortion = animation.fisheye ? animation.fisheye->distortion : 0.0;
+    frameSize_ = animation.width;
+    fps_ = animation.fps;
+    fisheyeFocus_ = animation.fisheye ? animation.fisheye->focus : 0;
+    fisheyeDistortion_ = animation.fisheye ? animation.fisheye->distortion : 0.0;
+    bump();
     setFrames({});
     emit keyframesChanged();
+    emit settingsChanged();
+    emit durationsChanged();
 }
 
 std::vector<double> TimelineModel::displayDurations() const {
-    std::vector<double> base, positions;
-    for (std::size_t j = 0; j < frames_.size(); ++j) {
-        const timeline::Frame& f = frames_[j];
-        double d = 1.0 / fps;
-        // A keyframe's hold comes from the keyframe it is: segment s step N is keyframe s + 1.
-        if (f.keyframe) {
-            const std::size_t k = f.step == 0 ? f.segment : f.segment + 1;
-            if (k < keys_.size()) d += keys_[k].hold;
-        }
-        base.push_back(d);
-        positions.push_back(f.segment + double(f.step) / std::max(1, f.steps));
-    }
-    if (fisheyeDistortion <= 0 || base.empty()) return base;
-    double total = 0;
-    for (double d : base) total += d;
+    if (sequence_.frames.empty()) return {};
+    timeline::Animation a;
+    a.fps = fps_;
+    a.keyframes = keys_;
+    if (fisheyeDistortion_ > 0) a.fisheye = timeline::Fisheye{fisheyeFocus_, fisheyeDistortion_};
     try {
-        return timeline::fisheyeDurations(base, positions, fisheyeFocus, fisheyeDistortion, total);
+        return timeline::frameDurations(a, sequence_);
     } catch (const std::exception&) {
-        return base;
+        a.fisheye.reset();  // a warp the library refuses: the frames keep their own time
+        return timeline::frameDurations(a, sequence_);
     }
 }
 
 void TimelineModel::setFrames(std::vector<timeline::Frame> frames) {
-    frames_ = std::move(frames);
+    sequence_.frames = std::move(frames);
     frameImages_.clear();
-    for (const timeline::Frame& f : frames_) frameImages_.push_back(toQImage(f.image));
+    for (const timeline::Frame& f : sequence_.frames) frameImages_.push_back(toQImage(f.image));
     emit framesChanged();
 }
 

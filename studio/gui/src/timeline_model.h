@@ -1,6 +1,7 @@
 #pragma once
-// The timeline's document: keyframes (with thumbnails), the segments between them and the
-// tweened frames. It becomes a timeline::Animation for the project file and the tweener.
+// The timeline's document: keyframes (with thumbnails), the segments between them, the project's
+// frame size, rate and fisheye, and the tweened frames. It becomes a timeline::Animation for the
+// project file and the tweener.
 #include <QImage>
 #include <QObject>
 #include <vector>
@@ -12,6 +13,18 @@ namespace tfs::gui {
 
 class StudioModel;
 
+/// What removeKeyframe took out, so that restoreKeyframe can put it back (undo).
+struct RemovedKeyframe {
+    int index = -1;
+    timeline::Keyframe key;
+    QImage thumbnail;
+    int segmentIndex = -1;  ///< the segment dropped with it, -1 when there was none
+    timeline::Segment segment;
+    int fisheyeFocus = 0;
+    std::vector<timeline::LodMerge> lod;
+    std::vector<timeline::Frame> frames;  ///< the tweens, made for the keyframes before
+};
+
 class TimelineModel : public QObject {
     Q_OBJECT
   public:
@@ -21,44 +34,65 @@ class TimelineModel : public QObject {
     [[nodiscard]] const std::vector<timeline::Segment>& segments() const { return segments_; }
     [[nodiscard]] const std::vector<QImage>& thumbnails() const { return thumbs_; }
     void addKeyframe(const TransferFunction& tf, const QString& label);
-    void removeKeyframe(int index);
+    /// Drops the keyframe, one of its segments and the tweened frames (they showed the old
+    /// keyframes); returns what restoreKeyframe needs to undo it (index -1: nothing removed).
+    RemovedKeyframe removeKeyframe(int index);
+    void restoreKeyframe(const RemovedKeyframe& removed);
     void setSegment(int index, const timeline::Segment& segment);
     /// Seconds keyframe `index` stays on screen beyond its frame (>= 0).
     void setHold(int index, double seconds);
     void setThumbnail(int index, const QImage& image);
 
     /// Frame size (square) and rate of the tweens and of the project.
-    int frameSize = 128;
-    double fps = 30.0;
+    [[nodiscard]] int frameSize() const { return frameSize_; }
+    void setFrameSize(int pixels);
+    [[nodiscard]] double fps() const { return fps_; }
+    void setFps(double fps);
     /// Focus keyframe and distortion of the fisheye time warp; distortion 0 = off.
-    int fisheyeFocus = 0;
-    double fisheyeDistortion = 0.0;
+    [[nodiscard]] int fisheyeFocus() const { return fisheyeFocus_; }
+    [[nodiscard]] double fisheyeDistortion() const { return fisheyeDistortion_; }
+    void setFisheye(int focus, double distortion);
 
     /// The animation of these keyframes seen through the studio's volume and camera.
     /// Throws InputError (through timeline::validate) when it is not a valid animation.
     [[nodiscard]] timeline::Animation toAnimation(const StudioModel& studio) const;
-    /// Takes a loaded project's keyframes, segments, size and rate (thumbnails are re-made).
+    /// Takes a loaded project's keyframes, segments, LOD merges, size, rate and fisheye
+    /// (thumbnails are re-made, tweens dropped).
     void setFromAnimation(const timeline::Animation& animation);
 
-    [[nodiscard]] const std::vector<timeline::Frame>& frames() const { return frames_; }
+    [[nodiscard]] const std::vector<timeline::Frame>& frames() const { return sequence_.frames; }
     [[nodiscard]] const std::vector<QImage>& frameImages() const { return frameImages_; }
-    /// Seconds each frame stays on screen: 1 / fps, plus the keyframe holds, warped by the
-    /// fisheye when it is on.
+    /// Seconds each frame stays on screen, by timeline::frameDurations (the export's rule).
     [[nodiscard]] std::vector<double> displayDurations() const;
     void setFrames(std::vector<timeline::Frame> frames);
 
+    /// Counts every change of what the project file holds (keyframes, segments, holds, size,
+    /// rate, fisheye): work started on one revision can tell that the timeline moved on.
+    [[nodiscard]] quint64 revision() const { return revision_; }
+
   signals:
     void keyframesChanged();
+    void segmentsChanged();
     void thumbnailChanged(int index);
     void framesChanged();
-    void durationsChanged();  ///< a hold or the fisheye changed
+    void settingsChanged();   ///< the frame size or rate
+    void durationsChanged();  ///< a hold, the rate or the fisheye
+    void revisionChanged();
 
   private:
+    void bump();
+
     std::vector<timeline::Keyframe> keys_;
     std::vector<timeline::Segment> segments_;
+    std::vector<timeline::LodMerge> lod_;  ///< the file's merges, kept while the keys stay
     std::vector<QImage> thumbs_;
-    std::vector<timeline::Frame> frames_;
+    timeline::Sequence sequence_;
     std::vector<QImage> frameImages_;
+    int frameSize_ = 128;
+    double fps_ = 30.0;
+    int fisheyeFocus_ = 0;
+    double fisheyeDistortion_ = 0.0;
+    quint64 revision_ = 0;
 };
 
 }  // namespace tfs::gui

@@ -4,7 +4,6 @@
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QPointer>
@@ -12,7 +11,6 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
-#include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent>
@@ -21,7 +19,7 @@
 
 #include "async_renderer.h"
 #include "duration_ruler.h"
-#include "method_names.h"
+#include "segment_table.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
 #include "tfs/timeline/lod.h"
@@ -33,6 +31,29 @@
 #include "worker_priority.h"
 
 namespace tfs::gui {
+namespace {
+
+/// Shows `value` unless the box already does: a box the user types in keeps its text.
+void showValue(QDoubleSpinBox* box, double value) {
+    const QSignalBlocker block(box);
+    if (box->value() != value) box->setValue(value);
+}
+
+QString describeKeyframe(const timeline::Keyframe& key) {
+    QString camera = QCoreApplication::translate("tfs::gui", "the project's camera");
+    if (key.camera)
+        camera =
+            QCoreApplication::translate("tfs::gui", "own camera: azimuth %1, elevation %2, zoom %3")
+                .arg(key.camera->azimuth)
+                .arg(key.camera->elevation)
+                .arg(key.camera->zoom);
+    return QCoreApplication::translate("tfs::gui", "%1: %2, hold %3 s, %4")
+        .arg(QString::fromStdString(key.label), QString::fromLatin1(timeline::toString(key.role)))
+        .arg(key.hold)
+        .arg(camera);
+}
+
+}  // namespace
 
 TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidget* parent)
     : QWidget(parent),
@@ -41,7 +62,8 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       runner_(new TweenRunner(this)),
       thumbs_(new AsyncRenderer(this)),
       keys_(new QListWidget(this)),
-      table_(new QTableWidget(0, 3, this)),
+      removeKey_(new QPushButton(tr("Remove keyframe"), this)),
+      table_(new SegmentTable(this)),
       generate_(new QPushButton(tr("Generate tweens"), this)),
       cancel_(new QPushButton(tr("Cancel"), this)),
       play_(new QPushButton(tr("Play"), this)),
@@ -51,6 +73,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       preview_(new ViewportWidget(this)),
       ruler_(new DurationRuler(this)),
       frameSize_(new QSpinBox(this)),
+      fps_(new QDoubleSpinBox(this)),
       distortion_(new QDoubleSpinBox(this)),
       hold_(new QDoubleSpinBox(this)),
       timer_(new QTimer(this)),
@@ -60,30 +83,30 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     keys_->setWrapping(false);
     keys_->setIconSize({96, 96});
     keys_->setFixedHeight(140);
-    table_->setHorizontalHeaderLabels({tr("Segment"), tr("Method"), tr("Frames")});
-    table_->horizontalHeader()->setStretchLastSection(true);
-    table_->verticalHeader()->hide();
     auto* addKey = new QPushButton(tr("Add target as keyframe"), this);
-    auto* removeKey = new QPushButton(tr("Remove keyframe"), this);
     auto* mergeKeys = new QPushButton(tr("Merge selected (LOD)"), this);
     mergeKeys->setToolTip(tr("Fuse successive keyframes (ctrl/shift-click to select) into one"));
     keys_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     cancel_->setEnabled(false);
-    frameSize_->setRange(32, 1024);
-    frameSize_->setValue(timeline_->frameSize);
+    // The ranges are the project file's (timeline::validate): a box that clamped a file's value
+    // would misreport it, one that went beyond would make a project that cannot be saved.
+    frameSize_->setRange(1, 16384);
     frameSize_->setSuffix(tr(" px"));
-    distortion_->setRange(0, 20);
+    fps_->setRange(1, 240);
+    fps_->setSuffix(tr(" fps"));
+    distortion_->setRange(0, 1000);
     distortion_->setToolTip(tr("Fisheye distortion around the selected keyframe (0 = off)"));
     preview_->setPlaceholder(tr("Generate the tweens to preview the animation"));
     scrub_->setEnabled(false);
 
     auto* keyButtons = new QHBoxLayout;
     keyButtons->addWidget(addKey);
-    keyButtons->addWidget(removeKey);
+    keyButtons->addWidget(removeKey_);
     keyButtons->addWidget(mergeKeys);
     keyButtons->addStretch(1);
     auto* form = new QFormLayout;
     form->addRow(tr("Frame size"), frameSize_);
+    form->addRow(tr("Frame rate"), fps_);
     form->addRow(tr("Fisheye distortion"), distortion_);
     form->addRow(tr("Hold of the selected keyframe"), hold_);
     auto* runButtons = new QHBoxLayout;
@@ -116,28 +139,24 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     layout->addLayout(middle, 1);
 
     connect(addKey, &QPushButton::clicked, this, &TimelinePanel::addTargetAsKeyframe);
-    connect(removeKey, &QPushButton::clicked, this,
-            [this] { timeline_->removeKeyframe(keys_->currentRow()); });
+    connect(removeKey_, &QPushButton::clicked, this, &TimelinePanel::removeKeyframe);
     connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
     connect(mergeKeys, &QPushButton::clicked, this, &TimelinePanel::mergeSelected);
     connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
-    connect(frameSize_, &QSpinBox::valueChanged, this, [this](int v) { timeline_->frameSize = v; });
-    connect(distortion_, &QDoubleSpinBox::valueChanged, this, [this](double d) {
-        timeline_->fisheyeDistortion = d;
-        timeline_->fisheyeFocus = std::max(0, keys_->currentRow());
-        updateRuler();
-    });
-    hold_->setRange(0, 60);
+    connect(frameSize_, &QSpinBox::valueChanged, timeline_, &TimelineModel::setFrameSize);
+    connect(fps_, &QDoubleSpinBox::valueChanged, timeline_, &TimelineModel::setFps);
+    connect(distortion_, &QDoubleSpinBox::valueChanged, this,
+            [this](double d) { timeline_->setFisheye(std::max(0, keys_->currentRow()), d); });
+    hold_->setRange(0, 3600);
     hold_->setSingleStep(0.25);
     hold_->setSuffix(tr(" s"));
     connect(hold_, &QDoubleSpinBox::valueChanged, this,
             [this](double s) { timeline_->setHold(keys_->currentRow(), s); });
+    // The selected keyframe is the fisheye's focus.
     connect(keys_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row < 0) return;
-        const QSignalBlocker block(hold_);
-        hold_->setValue(timeline_->keyframes()[row].hold);
-        timeline_->fisheyeFocus = row;
-        updateRuler();
+        timeline_->setFisheye(row, timeline_->fisheyeDistortion());
+        showSettings();
     });
     connect(ruler_, &DurationRuler::frameClicked, scrub_, &QSlider::setValue);
     // Dragging a keyframe's edge on the ruler changes its hold live; the release is one undo step.
@@ -150,10 +169,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     connect(ruler_, &DurationRuler::retiming, this, [this](int key, double added) {
         if (key != retimeKey_) return;
         timeline_->setHold(key, holdAtPress_ + added);
-        if (key == keys_->currentRow()) {
-            const QSignalBlocker block(hold_);
-            hold_->setValue(timeline_->keyframes()[key].hold);
-        }
+        if (key == keys_->currentRow()) showValue(hold_, timeline_->keyframes()[key].hold);
     });
     connect(ruler_, &DurationRuler::retimeFinished, this, [this](int key) {
         if (key != retimeKey_) return;
@@ -164,13 +180,22 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
                                                       tr("Retime keyframe %1").arg(key + 1)));
     });
     connect(keys_, &QListWidget::itemSelectionChanged, this, &TimelinePanel::updateVotes);
+    connect(table_, &SegmentTable::segmentEdited, timeline_, &TimelineModel::setSegment);
+    connect(timeline_, &TimelineModel::segmentsChanged, this,
+            [this] { table_->setSegments(timeline_->segments()); });
     connect(timeline_, &TimelineModel::keyframesChanged, this, [this] {
         votes_->reset();
         rebuildKeyframes();
-        rebuildSegments();
+        updateVotes();
+        table_->setSegments(timeline_->segments());
+        showSettings();
         renderThumbnails();
     });
-    connect(timeline_, &TimelineModel::thumbnailChanged, this, &TimelinePanel::rebuildKeyframes);
+    connect(timeline_, &TimelineModel::settingsChanged, this, &TimelinePanel::showSettings);
+    connect(timeline_, &TimelineModel::thumbnailChanged, this, [this](int i) {
+        if (QListWidgetItem* item = keys_->item(i))
+            item->setIcon(QIcon(QPixmap::fromImage(timeline_->thumbnails()[i])));
+    });
     connect(studio_, &StudioModel::volumeChanged, this, &TimelinePanel::renderThumbnails);
     connect(thumbs_, &AsyncRenderer::rendered, this,
             [this](int i, const QImage& image) { timeline_->setThumbnail(i, image); });
@@ -192,7 +217,10 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         idle();
         emit studio_->error(message);
     });
-    connect(timeline_, &TimelineModel::durationsChanged, this, &TimelinePanel::updateRuler);
+    connect(timeline_, &TimelineModel::durationsChanged, this, [this] {
+        showSettings();
+        updateRuler();
+    });
     connect(timeline_, &TimelineModel::framesChanged, this, [this] {
         const int n = int(timeline_->frames().size());
         scrub_->setEnabled(n > 0);
@@ -219,8 +247,9 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         const int next = (scrub_->value() + 1) % n;
         scrub_->setValue(next);
         const auto durations = timeline_->displayDurations();
-        timer_->start(int(1000 * durations[next]));
+        if (next < int(durations.size())) timer_->start(int(1000 * durations[next]));
     });
+    showSettings();
 }
 
 TimelinePanel::~TimelinePanel() {
@@ -254,7 +283,9 @@ bool TimelinePanel::mergeSelected() {
     optimizer.population = studio_->editSettings().population;
     merging_ = true;
     QPointer<TimelinePanel> self(this);
-    (void)QtConcurrent::run([self, volume = studio_->volume(), animation, merge, optimizer] {
+    const quint64 revision = timeline_->revision();
+    (void)QtConcurrent::run([self, volume = studio_->volume(), animation, merge, optimizer,
+                             revision] {
         lowerThreadPriority();
         std::optional<timeline::Keyframe> merged;
         QString error;
@@ -263,17 +294,24 @@ bool TimelinePanel::mergeSelected() {
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }
-        QMetaObject::invokeMethod(self, [self, animation, merge, merged, error]() mutable {
-            if (!self) return;
-            self->merging_ = false;
-            if (!merged) return emit self->studio_->error(error);
-            QStringList labels;
-            for (int k : merge.merge)
-                labels << QString::fromStdString(animation.keyframes[k].label);
-            merged->label = labels.join('+').toStdString();
-            timeline::replaceRun(animation, merge.merge.front(), merge.merge.back(), *merged);
-            self->timeline_->setFromAnimation(animation);
-        });
+        QMetaObject::invokeMethod(
+            self, [self, animation, merge, merged, error, revision]() mutable {
+                if (!self) return;
+                self->merging_ = false;
+                if (!merged) return emit self->studio_->error(error);
+                // The merge replaces the whole timeline it started from: edits made meanwhile (or
+                // another project opened) would be lost.
+                if (self->timeline_->revision() != revision)
+                    return emit self->studio_->error(
+                        tr("The timeline changed during the merge: merge again"));
+                QStringList labels;
+                for (int k : merge.merge)
+                    labels << QString::fromStdString(animation.keyframes[k].label);
+                merged->label = labels.join('+').toStdString();
+                timeline::replaceRun(animation, merge.merge.front(), merge.merge.back(), *merged);
+                animation.lod.clear();  // the file's merges named the keyframes before this one
+                self->timeline_->setFromAnimation(animation);
+            });
     });
     return true;
 }
@@ -285,6 +323,16 @@ void TimelinePanel::addTargetAsKeyframe() {
     }
     timeline_->addKeyframe(*studio_->targetTf(),
                            tr("key %1").arg(timeline_->keyframes().size() + 1));
+}
+
+void TimelinePanel::removeKeyframe() {
+    const int row = keys_->currentRow();
+    if (row < 0 || row >= int(timeline_->keyframes().size())) return;
+    studio_->undoStack()->push(new RemoveKeyframeCommand(
+        timeline_, row,
+        tr("Remove keyframe %1 (%2)")
+            .arg(row + 1)
+            .arg(QString::fromStdString(timeline_->keyframes()[row].label))));
 }
 
 void TimelinePanel::generate() {
@@ -344,6 +392,8 @@ void TimelinePanel::updateVotes() {
 }
 
 void TimelinePanel::rebuildKeyframes() {
+    // Rebuilding is no choice of the user's: the selection (the fisheye's focus) stays as is.
+    const QSignalBlocker block(keys_);
     const int current = keys_->currentRow();
     keys_->clear();
     for (std::size_t i = 0; i < timeline_->keyframes().size(); ++i) {
@@ -353,37 +403,35 @@ void TimelinePanel::rebuildKeyframes() {
             pixmap.fill(QColor(40, 40, 46));
         else
             pixmap = QPixmap::fromImage(thumb);
-        keys_->addItem(new QListWidgetItem(
-            QIcon(pixmap), QString::fromStdString(timeline_->keyframes()[i].label)));
+        const timeline::Keyframe& key = timeline_->keyframes()[i];
+        auto* item = new QListWidgetItem(QIcon(pixmap), QString::fromStdString(key.label));
+        item->setToolTip(describeKeyframe(key));
+        keys_->addItem(item);
     }
     keys_->setCurrentRow(std::min(current, keys_->count() - 1));
 }
 
-void TimelinePanel::rebuildSegments() {
-    const auto& segments = timeline_->segments();
-    table_->setRowCount(int(segments.size()));
-    for (int i = 0; i < int(segments.size()); ++i) {
-        table_->setItem(i, 0, new QTableWidgetItem(tr("%1 → %2").arg(i + 1).arg(i + 2)));
-        auto* method = new QComboBox(table_);
-        // The item data is the method, so the order of the items is free.
-        for (auto m : {timeline::TweenMethod::Linear, timeline::TweenMethod::OptimalTransport,
-                       timeline::TweenMethod::Similarity})
-            method->addItem(methodName(m), static_cast<int>(m));
-        method->setCurrentIndex(method->findData(static_cast<int>(segments[i].method)));
-        auto* frames = new QSpinBox(table_);
-        frames->setRange(1, 500);
-        frames->setValue(segments[i].frames);
-        auto apply = [this, i, method, frames] {
-            timeline::Segment s = timeline_->segments()[i];
-            s.method = static_cast<timeline::TweenMethod>(method->currentData().toInt());
-            s.frames = frames->value();
-            timeline_->setSegment(i, s);
-        };
-        connect(method, &QComboBox::currentIndexChanged, this, apply);
-        connect(frames, &QSpinBox::valueChanged, this, apply);
-        table_->setCellWidget(i, 1, method);
-        table_->setCellWidget(i, 2, frames);
+void TimelinePanel::showSettings() {
+    {
+        const QSignalBlocker block(frameSize_);
+        if (frameSize_->value() != timeline_->frameSize())
+            frameSize_->setValue(timeline_->frameSize());
     }
+    showValue(fps_, timeline_->fps());
+    showValue(distortion_, timeline_->fisheyeDistortion());
+    const int focus = timeline_->fisheyeFocus();
+    if (focus < keys_->count() && keys_->currentRow() != focus) {
+        {
+            const QSignalBlocker block(keys_);
+            keys_->setCurrentRow(focus);
+        }
+        updateVotes();
+    }
+    const int row = keys_->currentRow();
+    hold_->setEnabled(row >= 0);
+    if (row >= 0) showValue(hold_, timeline_->keyframes()[row].hold);
+    for (int i = 0; i < keys_->count() && i < int(timeline_->keyframes().size()); ++i)
+        keys_->item(i)->setToolTip(describeKeyframe(timeline_->keyframes()[i]));
 }
 
 void TimelinePanel::renderThumbnails() {

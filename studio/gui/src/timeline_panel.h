@@ -14,13 +14,13 @@ class QProgressBar;
 class QPushButton;
 class QSlider;
 class QSpinBox;
-class QTableWidget;
 class QTimer;
 
 namespace tfs::gui {
 
 class AsyncRenderer;
 class DurationRuler;
+class SegmentTable;
 class StudioModel;
 class TimelineModel;
 class TweenRunner;
@@ -37,16 +37,22 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] QSlider* scrubber() const { return scrub_; }
     [[nodiscard]] QPushButton* generateButton() const { return generate_; }
     [[nodiscard]] QListWidget* keyframeStrip() const { return keys_; }
-    [[nodiscard]] QTableWidget* segmentTable() const { return table_; }
+    [[nodiscard]] QPushButton* removeKeyframeButton() const { return removeKey_; }
+    [[nodiscard]] SegmentTable* segmentTable() const { return table_; }
     [[nodiscard]] AsyncRenderer* thumbnailRenderer() const { return thumbs_; }
     [[nodiscard]] VoteTable* voteTable() const { return votes_; }
     [[nodiscard]] DurationRuler* ruler() const { return ruler_; }
+    [[nodiscard]] QSpinBox* frameSizeBox() const { return frameSize_; }
+    [[nodiscard]] QDoubleSpinBox* fpsBox() const { return fps_; }
     [[nodiscard]] QDoubleSpinBox* distortionBox() const { return distortion_; }
+    [[nodiscard]] QDoubleSpinBox* holdBox() const { return hold_; }
     /// The last merge started (its keyframes and votes).
     [[nodiscard]] const timeline::LodMerge& lastMerge() const { return lastMerge_; }
 
   public slots:
     void addTargetAsKeyframe();
+    /// Removes the selected keyframe as one undo step.
+    void removeKeyframe();
     void generate();
     void showFrame(int index);
     /// LOD: fuses the selected successive keyframes into one with the votes of the vote table,
@@ -57,7 +63,8 @@ class TimelinePanel : public QWidget {
 
   private:
     void rebuildKeyframes();
-    void rebuildSegments();
+    /// Shows the model's size, rate, fisheye (focus = the selected keyframe) and hold.
+    void showSettings();
     void renderThumbnails();
     void updateRuler();
     void updateVotes();
@@ -67,7 +74,8 @@ class TimelinePanel : public QWidget {
     TweenRunner* runner_;
     AsyncRenderer* thumbs_;
     QListWidget* keys_;
-    QTableWidget* table_;
+    QPushButton* removeKey_;
+    SegmentTable* table_;
     QPushButton* generate_;
     QPushButton* cancel_;
     QPushButton* play_;
@@ -77,6 +85,7 @@ class TimelinePanel : public QWidget {
     ViewportWidget* preview_;
     DurationRuler* ruler_;
     QSpinBox* frameSize_;
+    QDoubleSpinBox* fps_;
     QDoubleSpinBox* distortion_;
     QDoubleSpinBox* hold_;
     QTimer* timer_;

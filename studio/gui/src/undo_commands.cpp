@@ -1,7 +1,6 @@
 #include "undo_commands.h"
 
 #include "studio_model.h"
-#include "timeline_model.h"
 
 namespace tfs::gui {
 
@@ -40,5 +39,12 @@ SetHoldCommand::SetHoldCommand(TimelineModel* timeline, int keyframe, double bef
 
 void SetHoldCommand::undo() { timeline_->setHold(keyframe_, before_); }
 void SetHoldCommand::redo() { timeline_->setHold(keyframe_, after_); }
+
+RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyframe,
+                                             const QString& text)
+    : QUndoCommand(text), timeline_(timeline), keyframe_(keyframe) {}
+
+void RemoveKeyframeCommand::undo() { timeline_->restoreKeyframe(removed_); }
+void RemoveKeyframeCommand::redo() { removed_ = timeline_->removeKeyframe(keyframe_); }
 
 }  // namespace tfs::gui

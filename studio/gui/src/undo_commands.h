@@ -1,15 +1,15 @@
 #pragma once
-// Undoable changes of the document: the target TF (edits, TF editor, history), a source TF and
-// a keyframe's hold (retiming on the timeline).
+// Undoable changes of the document: the target TF (edits, TF editor, history), a source TF,
+// a keyframe's hold (retiming on the timeline) and the removal of a keyframe.
 #include <QUndoCommand>
 #include <optional>
 
 #include "tfs/tf/transfer_function.h"
+#include "timeline_model.h"
 
 namespace tfs::gui {
 
 class StudioModel;
-class TimelineModel;
 
 class SetTargetTfCommand : public QUndoCommand {
   public:
@@ -48,6 +48,19 @@ class SetHoldCommand : public QUndoCommand {
     TimelineModel* timeline_;
     int keyframe_;
     double before_, after_;
+};
+
+/// Removes a keyframe; undo puts it back with its segment, thumbnail and the tweens of before.
+class RemoveKeyframeCommand : public QUndoCommand {
+  public:
+    RemoveKeyframeCommand(TimelineModel* timeline, int keyframe, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    int keyframe_;
+    RemovedKeyframe removed_;
 };
 
 }  // namespace tfs::gui

@@ -1,0 +1,134 @@
+// The editing workspace's settings as a user meets them: a new edit size keeps the selections
+// (scaled, and the next edit runs), and a search the stall rule ends early says so, with a
+// progress bar that ends at the generations it ran.
+#include <QLabel>
+#include <QProgressBar>
+#include <QSpinBox>
+#include <QtTest>
+
+#include "edit_runner.h"
+#include "edit_workspace.h"
+#include "gui_test_support.h"
+#include "message_bar.h"
+#include "tfs/core/mask_ops.h"
+
+using namespace tfs;
+using namespace tfs::gui;
+using namespace tfs::gui::testing;
+
+class EditTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void changingTheEditSizeKeepsTheSelections();
+    void earlyConvergenceIsExplained();
+    void aSearchToItsLimitSaysSo();
+    void cleanupTestCase();
+
+  private:
+    /// Runs the current edit to its end; the result, or nullptr when it failed.
+    std::shared_ptr<const EditResult> runToEnd();
+
+    std::unique_ptr<MainWindow> window_;
+};
+
+void EditTest::initTestCase() {
+    isolate("tfstudio-edit-tests");
+    window_ = windowOnSampleVolume();
+    QVERIFY(window_);
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
+    StudioModel* model = window_->model();
+    model->setEditSize(96);
+    model->editSettings().population = 8;
+    QVERIFY(model->addSourceFromFile(samplePath("tf/ct-skin.json")));
+    QVERIFY(model->addSourceFromFile(samplePath("tf/ct-bone.json")));
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(model->sources()[1].image->width, 96);
+}
+
+std::shared_ptr<const EditResult> EditTest::runToEnd() {
+    EditWorkspace* edit = window_->editWorkspace();
+    std::shared_ptr<const EditResult> result;
+    const QMetaObject::Connection c =
+        connect(edit->runner(), &EditRunner::finished, this,
+                [&result](std::shared_ptr<const EditResult> r) { result = std::move(r); });
+    edit->runEdit();
+    waitUntil([&] { return !edit->runner()->running(); }, 60000);
+    disconnect(c);
+    return result;
+}
+
+void EditTest::changingTheEditSizeKeepsTheSelections() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    const Mask drawn = rectangleMask(96, 96, {24, 19, 48, 29});  // the upper skull on bone
+    model->setSourceMask(1, drawn);
+
+    edit->editSizeBox()->setValue(128);
+    QCOMPARE(model->editSettings().size, 128);
+    QVERIFY(model->sources()[1].mask.has_value());
+    QCOMPARE(model->sources()[1].mask->width, 128);
+    QCOMPARE(model->sources()[1].mask->values, resizeMask(drawn, 128, 128).values);
+    QVERIFY(!model->sources()[0].mask);  // no selection stays no selection
+    // The sources re-render at the new size and the selection stays on them.
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(model->sources()[1].image->width, 128);
+    QVERIFY(model->sources()[1].mask.has_value());
+    QCOMPARE(model->sources()[1].mask->values, resizeMask(drawn, 128, 128).values);
+
+    // The next edit runs on the kept selection.
+    model->editSettings().generations = 3;
+    window_->messageBar()->hide();
+    const auto result = runToEnd();
+    QVERIFY2(result, qPrintable(window_->messageBar()->text()));
+    QCOMPARE(result->image.width, 128);
+
+    // Stepping through sizes does not wear the selection down: back at 96 it is as drawn.
+    edit->editSizeBox()->setValue(64);
+    edit->editSizeBox()->setValue(96);
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(model->sources()[1].mask->values, drawn.values);
+}
+
+void EditTest::earlyConvergenceIsExplained() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    const int asked = 200;
+    edit->generationsBox()->setValue(asked);
+    model->editSettings().stallGenerations = 2;  // stops after 2 generations without progress
+    const auto result = runToEnd();
+    QVERIFY2(result, qPrintable(window_->messageBar()->text()));
+    QVERIFY2(result->generations < asked, qPrintable(QString::number(result->generations)));
+    const QString status = edit->statusLabel()->text();
+    QVERIFY2(
+        status.startsWith(
+            QString("converged after %1 of %2 generations").arg(result->generations).arg(asked)),
+        qPrintable(status));
+    // ...with the engine's reason.
+    const QString reason = QString::fromStdString(result->stopReason).section(": ", 1);
+    QVERIFY2(!reason.isEmpty() && status.contains(reason), qPrintable(status));
+    QCOMPARE(edit->progressBar()->maximum(), result->generations);
+    QCOMPARE(edit->progressBar()->value(), result->generations);
+    QVERIFY2(edit->progressBar()->text().contains("converged"),
+             qPrintable(edit->progressBar()->text()));
+}
+
+void EditTest::aSearchToItsLimitSaysSo() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    edit->generationsBox()->setValue(3);
+    model->editSettings().stallGenerations = 0;
+    const auto result = runToEnd();
+    QVERIFY2(result, qPrintable(window_->messageBar()->text()));
+    QCOMPARE(result->generations, 3);
+    const QString status = edit->statusLabel()->text();
+    QVERIFY2(status.startsWith("3 of 3 generations"), qPrintable(status));
+    QCOMPARE(edit->progressBar()->maximum(), 3);
+    QCOMPARE(edit->progressBar()->value(), 3);
+    QVERIFY(!edit->progressBar()->text().contains("converged"));
+}
+
+void EditTest::cleanupTestCase() { window_.reset(); }
+
+QTEST_MAIN(EditTest)
+#include "edit_test.moc"
