@@ -2,9 +2,11 @@
 # tfstudio set-up: installs the Debian packages it needs (only those missing), builds, prepares
 # the bundled sample data and runs the main job or the tests.
 #   ./tfs.sh demo    a presentation video and a comparison video of the sample CT head (the main job)
-#   ./tfs.sh test    build and run every test
+#   ./tfs.sh test    build and run every test, then the library suites under ASan+UBSan and
+#                    every fuzz harness for a while (TFS_FUZZ_SECONDS each, default 30)
 #   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
 #   ./tfs.sh experiments  the edits and the metric check behind docs/editing-results.md, metric-check.md
+#   ./tfs.sh sanitize | fuzz    those two stages alone
 #   ./tfs.sh build | deps | samples
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -15,12 +17,13 @@ JOBS=${TFS_JOBS:-$(nproc)}
 PACKAGES=(
     g++ cmake make pkg-config ca-certificates
     libvtk9-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
-    nlohmann-json3-dev libcli11-dev libspdlog-dev zlib1g-dev
+    nlohmann-json3-dev libcli11-dev libspdlog-dev zlib1g-dev libpng-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libx264-dev ffmpeg
     libfreetype-dev fonts-dejavu-core
     qt6-base-dev qt6-charts-dev libgl-dev libqt6opengl6-dev
     xvfb xauth
+    clang libclang-rt-14-dev llvm-14
     invesalius-examples mricron-data
 )
 
@@ -140,6 +143,62 @@ run_tests() {
     (cd "$BUILD" && ctest --output-on-failure -j "$JOBS" --timeout 600)
 }
 
+# The sanitizer build: clang with ASan, UBSan (undefined behaviour is fatal) and libFuzzer's
+# coverage, without the GUI and the benchmarks. LeakSanitizer's suppressions cover only
+# allocations inside third-party libraries (.ci/lsan.supp says which and why).
+SAN_BUILD=${TFS_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}
+LIBRARY_SUITES=(core text tf io render similarity optimize edit selection timeline export)
+sanitizer_env() {
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+    export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    export LSAN_OPTIONS=suppressions=$ROOT/.ci/lsan.supp:print_suppressions=0
+    export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+}
+
+sanitize_build() {
+    log "building the sanitizer and fuzzer build in $SAN_BUILD"
+    CC=clang CXX=clang++ cmake -S "$ROOT" -B "$SAN_BUILD" -DCMAKE_BUILD_TYPE=Release \
+        -DTFS_SANITIZE=ON -DTFS_FUZZ=ON -DTFS_BUILD_GUI=OFF -DTFS_BUILD_BENCH=OFF \
+        >"$SAN_BUILD.configure.log" 2>&1 || { cat "$SAN_BUILD.configure.log"; exit 1; }
+    local targets=()
+    for s in "${LIBRARY_SUITES[@]}"; do targets+=("tfs_${s}_tests"); done
+    cmake --build "$SAN_BUILD" -j "$JOBS" --target "${targets[@]}" \
+        fuzz_volume_nrrd fuzz_volume_mhd fuzz_volume_nifti fuzz_tf_json fuzz_edit_spec fuzz_project
+}
+
+sanitize() {
+    sanitize_build
+    sanitizer_env
+    log "the library suites under ASan + UBSan"
+    # Only the library suites are built here: CTest's placeholders for the CLI and GUI suites
+    # (*_NOT_BUILT) are left out.
+    (cd "$SAN_BUILD" && ctest --output-on-failure -j "$JOBS" --timeout 900 -E "_NOT_BUILT")
+}
+
+# Each harness for TFS_FUZZ_SECONDS from its seed corpus (fuzz/corpus); a crash, a sanitizer
+# report, a leak, a 10 s input or 2 GB of memory fails the run and leaves the input in
+# $SAN_BUILD/fuzz/findings (add it to the regression tests).
+fuzz() {
+    sanitize_build
+    sanitizer_env
+    local seconds=${TFS_FUZZ_SECONDS:-30}
+    local findings=$SAN_BUILD/fuzz/findings
+    mkdir -p "$findings"
+    local -A corpus=([fuzz_volume_nrrd]=nrrd [fuzz_volume_mhd]=mhd [fuzz_volume_nifti]=nifti
+        [fuzz_tf_json]=tf [fuzz_edit_spec]=edit [fuzz_project]=project)
+    for harness in fuzz_volume_nrrd fuzz_volume_mhd fuzz_volume_nifti fuzz_tf_json \
+        fuzz_edit_spec fuzz_project; do
+        log "fuzzing $harness for ${seconds} s"
+        local work=$SAN_BUILD/fuzz/corpus-$harness
+        mkdir -p "$work"
+        "$SAN_BUILD/fuzz/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+            -max_len=8192 -seed=1 -print_final_stats=1 -artifact_prefix="$findings/$harness-" \
+            "$work" "$ROOT/fuzz/corpus/${corpus[$harness]}" 2>"$SAN_BUILD/fuzz/$harness.log" ||
+            { tail -60 "$SAN_BUILD/fuzz/$harness.log"; log "$harness found a problem"; exit 1; }
+        grep -E "^stat::number_of_executed_units" "$SAN_BUILD/fuzz/$harness.log" >&2 || true
+    done
+}
+
 bench() {
     local out=$ROOT/out/bench
     mkdir -p "$out"
@@ -152,7 +211,9 @@ case "${1:-}" in
     build) deps && build ;;
     samples) deps && samples ;;
     demo) deps && build && samples && demo ;;
-    test) deps && build && samples && run_tests ;;
+    test) deps && build && samples && run_tests && sanitize && fuzz ;;
+    sanitize) deps && samples && sanitize ;;
+    fuzz) deps && fuzz ;;
     bench) deps && build && samples && bench ;;
     experiments) deps && build && samples && experiments ;;
     *)

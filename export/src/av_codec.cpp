@@ -11,7 +11,10 @@ namespace tfs::video {
 
 AvCodecContext AvCodecContext::encoder(const std::string& encoderName) {
     const AVCodec* codec = avcodec_find_encoder_by_name(encoderName.c_str());
-    if (!codec) throw Error("encoder '" + encoderName + "' is not in this FFmpeg build");
+    if (!codec)
+        throw EnvironmentError("encoder '" + encoderName +
+                               "' is not in this FFmpeg build (install libavcodec with it, or "
+                               "choose another codec)");
     AVCodecContext* ctx = avcodec_alloc_context3(codec);
     if (!ctx) throw Error("allocating the " + encoderName + " encoder: out of memory");
     return AvCodecContext(ctx);

@@ -4,6 +4,8 @@ extern "C" {
 #include <libavutil/error.h>
 }
 
+#include <cerrno>
+
 #include "tfs/core/error.h"
 
 namespace tfs::video {
@@ -15,8 +17,11 @@ std::string avErrorText(int code) {
 }
 
 int avCheck(int code, const std::string& what) {
-    if (code < 0) throw Error(what + ": " + avErrorText(code));
-    return code;
+    if (code >= 0) return code;
+    // What the file system says about a valid request is the machine's problem, not ours.
+    for (int e : {ENOSPC, EDQUOT, EFBIG, EIO, EROFS, EACCES, EPERM, ENOENT})
+        if (code == AVERROR(e)) throw EnvironmentError(what + ": " + avErrorText(code));
+    throw Error(what + ": " + avErrorText(code));
 }
 
 }  // namespace tfs::video

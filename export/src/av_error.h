@@ -7,7 +7,8 @@ namespace tfs::video {
 /// av_strerror's text for a libav error code.
 std::string avErrorText(int code);
 
-/// Throws Error("<what>: <av_strerror text>") when `code` < 0; returns `code` otherwise.
+/// Throws when `code` < 0, "<what>: <av_strerror text>": EnvironmentError for a full disk or
+/// quota, an I/O error, a read-only, forbidden or vanished path; Error otherwise. Returns `code`.
 int avCheck(int code, const std::string& what);
 
 }  // namespace tfs::video

@@ -15,11 +15,8 @@ namespace tfs::video {
 class AvOutputFormat {
   public:
     /// A muxer of `formatName` ("mp4", "webm", "mov", "gif") writing to `path`; the format comes
-    /// from the name, never from the path (which is a temporary name). `failAfterBytes` >= 0
-    /// is a test hook: writes past that many bytes fail with ENOSPC, like a full disk.
-    /// Throws Error with av_strerror's text.
-    AvOutputFormat(const std::string& formatName, const std::filesystem::path& path,
-                   std::int64_t failAfterBytes = -1);
+    /// from the name, never from the path (which is a temporary name). Throws as avCheck.
+    AvOutputFormat(const std::string& formatName, const std::filesystem::path& path);
     ~AvOutputFormat();
     AvOutputFormat(AvOutputFormat&&) noexcept;
     AvOutputFormat& operator=(AvOutputFormat&&) noexcept;
@@ -35,11 +32,8 @@ class AvOutputFormat {
     void close();
 
   private:
-    struct LimitedWriter;
-    void openIo(const std::string& url, std::int64_t failAfterBytes);
     void release() noexcept;
     AVFormatContext* ctx_ = nullptr;
-    std::unique_ptr<LimitedWriter> writer_;  // only with the test hook
     bool headerWritten_ = false;
 };
 

@@ -29,8 +29,7 @@ class FrameSink {
 /// codec's default container), never from `tmpPath`. Throws Error when libav refuses.
 std::unique_ptr<FrameSink> makeLibavSink(const std::filesystem::path& tmpPath,
                                          const std::filesystem::path& finalPath,
-                                         const EncoderSettings& settings, TimeBase timeBase,
-                                         std::int64_t failAfterBytes);
+                                         const EncoderSettings& settings, TimeBase timeBase);
 
 /// frame_00000.png, ... and durations.json in the existing folder `folder`.
 std::unique_ptr<FrameSink> makePngSequenceSink(const std::filesystem::path& folder,

@@ -76,10 +76,10 @@ Image padWithEdges(const Image& frame, int width, int height) {
 class LibavSink : public FrameSink {
   public:
     LibavSink(const std::filesystem::path& tmpPath, const std::filesystem::path& finalPath,
-              const EncoderSettings& s, TimeBase tb, std::int64_t failAfterBytes)
+              const EncoderSettings& s, TimeBase tb)
         : target_(targetOf(s.codec)),
           codec_(AvCodecContext::encoder(target_.encoder)),
-          format_(containerFor(finalPath, target_, codec_->codec_id), tmpPath, failAfterBytes),
+          format_(containerFor(finalPath, target_, codec_->codec_id), tmpPath),
           frame_(target_.pixelFormat, s.width + (target_.evenWidth ? s.width % 2 : 0),
                  s.height + (target_.evenHeight ? s.height % 2 : 0)),
           gif_(s.codec == Codec::Gif) {
@@ -251,9 +251,8 @@ class LibavSink : public FrameSink {
 
 std::unique_ptr<FrameSink> makeLibavSink(const std::filesystem::path& tmpPath,
                                          const std::filesystem::path& finalPath,
-                                         const EncoderSettings& settings, TimeBase timeBase,
-                                         std::int64_t failAfterBytes) {
-    return std::make_unique<LibavSink>(tmpPath, finalPath, settings, timeBase, failAfterBytes);
+                                         const EncoderSettings& settings, TimeBase timeBase) {
+    return std::make_unique<LibavSink>(tmpPath, finalPath, settings, timeBase);
 }
 
 }  // namespace tfs::video

@@ -143,11 +143,22 @@ struct VideoEncoder::Impl {
     }
 };
 
-VideoEncoder::VideoEncoder(const fs::path& path, const EncoderSettings& settings)
-    : VideoEncoder(path, settings, -1) {}
+namespace {
 
-VideoEncoder::VideoEncoder(const fs::path& path, const EncoderSettings& s,
-                           std::int64_t failWritesAfterBytes)
+// libav's messages say what failed ("writing the mp4 header: No space left on device"); the
+// user also needs to know which file.
+template <typename F>
+void namingThePath(const fs::path& path, F&& step) {
+    try {
+        step();
+    } catch (const EnvironmentError& e) {
+        throw EnvironmentError(path.string(), e.what());
+    }
+}
+
+}  // namespace
+
+VideoEncoder::VideoEncoder(const fs::path& path, const EncoderSettings& s)
     : impl_(std::make_unique<Impl>()) {
     if (!(s.fps > 0.0) || !std::isfinite(s.fps))
         throw InputError(path.string(), "frame rate must be > 0, got " + std::to_string(s.fps));
@@ -169,13 +180,18 @@ VideoEncoder::VideoEncoder(const fs::path& path, const EncoderSettings& s,
     } else {
         checkWritable(path);  // InputError naming the path, before any encoding
         // On failure the Impl's destructor removes whatever the muxer created.
-        impl_->sink = makeLibavSink(impl_->tmp, path, s, impl_->timeBase, failWritesAfterBytes);
+        namingThePath(path,
+                      [&] { impl_->sink = makeLibavSink(impl_->tmp, path, s, impl_->timeBase); });
     }
 }
 
 VideoEncoder::~VideoEncoder() = default;
 
 void VideoEncoder::add(const Image& frame, double seconds) {
+    namingThePath(impl_->path, [&] { addFrame(frame, seconds); });
+}
+
+void VideoEncoder::addFrame(const Image& frame, double seconds) {
     Impl& m = *impl_;
     if (!m.sink) throw Error(m.path.string() + ": frame added after finish()");
     if (frame.width != m.settings.width || frame.height != m.settings.height)
@@ -203,6 +219,10 @@ void VideoEncoder::add(const Image& frame, double seconds) {
 }
 
 void VideoEncoder::finish() {
+    namingThePath(impl_->path, [&] { finishFile(); });
+}
+
+void VideoEncoder::finishFile() {
     Impl& m = *impl_;
     if (!m.sink) throw Error(m.path.string() + ": finish() called twice");
     if (m.shown == 0) throw InputError(m.path.string(), "no frames to encode");

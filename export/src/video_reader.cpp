@@ -14,6 +14,7 @@
 #include "av_scaler.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/json_error.h"
 
 extern "C" {
 #include <libavutil/pixdesc.h>
@@ -52,7 +53,7 @@ VideoInfo probePngSequence(const fs::path& folder) {
             const auto doc = nlohmann::json::parse(readFile(folder / "durations.json"));
             for (double d : doc.at("durations")) info.duration += d;
         } catch (const nlohmann::json::exception& e) {
-            throw InputError((folder / "durations.json").string(), e.what());
+            throw InputError((folder / "durations.json").string(), jsonErrorMessage(e.what()));
         }
     }
     if (info.duration > 0) info.fps = info.frames / info.duration;
@@ -126,7 +127,7 @@ std::vector<double> pngSequenceTimes(const fs::path& folder) {
             t += d;
         }
     } catch (const nlohmann::json::exception& e) {
-        throw InputError((folder / "durations.json").string(), e.what());
+        throw InputError((folder / "durations.json").string(), jsonErrorMessage(e.what()));
     }
     return times;
 }

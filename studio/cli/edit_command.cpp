@@ -121,7 +121,8 @@ void addEditCommand(CLI::App& app) {
     sub->add_option("--final-size", args->finalSize, "Size of target.png (default 512)");
     sub->add_option("--generations", args->generations, "Generation limit");
     sub->add_option("--population", args->population, "Population size");
-    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+        ->check(CLI::Range(0, 1024));
     sub->add_option("--metric", args->metric,
                     "Energy: a metric (edge, contour, contour-paper, ssim, hybrid), optionally "
                     "+visibility and +smooth; default " +

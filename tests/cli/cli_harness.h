@@ -105,13 +105,14 @@ class CliTest : public ::testing::Test {
         fs::create_directories(dir_ / "_capture");
     }
 
-    /// Runs `tfstudio-cli ARGS` (a shell-quoted argument string), stdin from /dev/null.
-    RunResult run(const std::string& args) {
+    /// Runs `tfstudio-cli ARGS` (a shell-quoted argument string), stdin from /dev/null;
+    /// `shellPrefix` (e.g. "ulimit -f 1; exec ") goes before the command.
+    RunResult run(const std::string& args, const std::string& shellPrefix = "") {
         const fs::path out = dir_ / "_capture" / ("out" + std::to_string(runs_));
         const fs::path err = dir_ / "_capture" / ("err" + std::to_string(runs_));
         ++runs_;
-        const std::string command = quote(std::string(TFS_CLI_PATH)) + " " + args + " >" +
-                                    quote(out) + " 2>" + quote(err) + " </dev/null";
+        const std::string command = shellPrefix + quote(std::string(TFS_CLI_PATH)) + " " + args +
+                                    " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
         const int status = std::system(command.c_str());
         RunResult r;
         if (WIFEXITED(status)) {

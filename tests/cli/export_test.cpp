@@ -69,6 +69,18 @@ TEST_F(ExportCli, ACacheThatCannotBeAFolderIsBadInputBeforeAnyWork) {
                    "--cache", out);
 }
 
+TEST_F(ExportCli, AFullDiskIsOneLineNamingTheVideoAndLeavesNothing) {
+    // The shell stops every file at 512 bytes with SIGXFSZ ignored, so write(2) fails with
+    // EFBIG as it fails with ENOSPC on a full disk (issue 17: "internal error", exit 1).
+    for (const char* name : {"out.mp4", "out.gif"}) {
+        const fs::path out = dir_ / name;
+        const RunResult r =
+            run(base() + " --no-cache -o " + quote(out), "trap '' XFSZ; ulimit -f 1; exec ");
+        expectBadInput(r, out.string(), out);
+        EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+    }
+}
+
 TEST_F(ExportCli, UnknownCodecIsRejected) {
     const fs::path out = dir_ / "out.mp4";
     expectBadInput(run(base() + " -o " + quote(out) + " --codec mpeg1"), "--codec", out);

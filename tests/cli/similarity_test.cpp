@@ -151,6 +151,33 @@ TEST_F(SimilarityTest, MissingOrUnreadableImages) {
                    (dir_ / "nomask.png").string());
 }
 
+TEST_F(SimilarityTest, CorruptPngsAreOneLineWithoutLibpngsOwnMessages) {
+    // Issue 17: libpng printed "libpng error/warning: ..." lines before ours.
+    writePng(dir_ / "a.png", disk(48, 48, 24, 24, 12));
+    const std::string good = readText(dir_ / "a.png");
+    const auto a = quote(dir_ / "a.png");
+    std::string badCrc = good;
+    badCrc[29] = static_cast<char>(badCrc[29] ^ 0xFF);  // IHDR's CRC (bytes 29..32)
+    std::string badChunk = good;
+    badChunk[37] = static_cast<char>(badChunk[37] ^ 0x20);  // the next chunk's type
+    const std::pair<const char*, std::string> cases[] = {
+        {"half.png", good.substr(0, good.size() / 2)},
+        {"header.png", good.substr(0, 20)},
+        {"crc.png", badCrc},
+        {"chunk.png", badChunk},
+        {"huge.png", [&] {
+             std::string t = good;
+             t[16] = t[17] = '\x7f';  // an absurd width (and a CRC that no longer fits)
+             return t;
+         }()}};
+    for (const auto& [name, bytes] : cases) {
+        writeText(dir_ / name, bytes);
+        const RunResult r = run("similarity " + a + " " + quote(dir_ / name));
+        expectBadInput(r, (dir_ / name).string());
+        EXPECT_EQ(r.err.find("libpng"), std::string::npos) << r.err;
+    }
+}
+
 TEST_F(SimilarityTest, BadOptionValuesNameTheFlag) {
     writePng(dir_ / "a.png", disk(48, 48, 24, 24, 12));
     const auto common = "similarity " + quote(dir_ / "a.png") + " " + quote(dir_ / "a.png");

@@ -75,6 +75,8 @@ TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
     expectError(R"({"op":"blend","sources":[{"tf":"a.json","alpha":0.5}]})", "two sources");
     expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})", "tf_kind", R"(, "tf_kind": "2d")");
     EXPECT_THROW(parseEditSpec("{not json", dir, "spec.json"), InputError);
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})",
+                "metric: expected a string, got a number", R"(, "metric": 5)");
     // Absurd settings that allocated gigabytes or wrapped around (issue 17) name their field.
     const std::string fuse = R"({"op":"fuse","sources":[{"tf":"a.json"}]})";
     expectError(fuse, "'population' must be a whole number in [2, 10000], got 1000000000.0",

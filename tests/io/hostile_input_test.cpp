@@ -107,5 +107,84 @@ TEST(HostileJson, ATransferFunctionFileOfGigabytesIsRefusedUnread) {
     }
 }
 
+
+// Headers that were read as something else without a word (issue 17: exit 0 on invalid input).
+TEST(HostileNrrd, PerAxisFieldsMustListEveryAxisAndBeFinite) {
+    const auto dir = test::scratchDir();
+    const auto data = test::encode(std::vector<float>(27, 100.0f), ScalarType::Float32);
+    const auto withField = [&](const std::string& name, const std::string& field) {
+        test::writeFile(dir / name,
+                        test::nrrdHeader({"type: float", "dimension: 3", "sizes: 3 3 3",
+                                          "encoding: raw", "endian: little", field}) +
+                            "\n",
+                        data);
+        return dir / name;
+    };
+    test::expectInputError(withField("inf.nrrd", "spacings: inf 1 1"), "'inf' is not a finite");
+    test::expectInputError(withField("huge.nrrd", "spacings: 1e999 1 1"), "not a finite");
+    test::expectInputError(withField("two.nrrd", "spacings: 1 1"),
+                           "lists 2 values for dimension 3");
+    test::expectInputError(withField("dirs.nrrd", "space directions: (1,0,0) (0,1,0)"),
+                           "lists 2 entries for dimension 3");
+    test::expectInputError(withField("dir2.nrrd", "space directions: (1,0) (0,1) (0,0)"),
+                           "3 components");
+    test::expectInputError(withField("origin.nrrd", "space origin: (1,2)"),
+                           "one vector of 3 numbers");
+    // "nan" is the spec's unknown spacing: it loads, at 1 mm.
+    EXPECT_DOUBLE_EQ(loadVolume(withField("nan.nrrd", "spacings: nan 2 2")).spacing[0], 1.0);
+}
+
+TEST(HostileNrrd, GzipDataCutShortIsRefusedEvenWhenEveryVoxelIsThere) {
+    // Deflate ends before its 8-byte trailer (CRC and length): the voxels may all be there,
+    // but nothing vouches for them.
+    const auto dir = test::scratchDir();
+    const auto data = test::encode(std::vector<float>(27, 100.0f), ScalarType::Float32);
+    const std::vector<unsigned char> gz = test::gzip(data);
+    const std::string header = test::nrrdHeader({"type: float", "dimension: 3", "sizes: 3 3 3",
+                                                 "encoding: gzip", "endian: little"}) +
+                               "\n";
+    test::writeFile(dir / "whole.nrrd", header, gz);
+    EXPECT_EQ(loadVolume(dir / "whole.nrrd").data.size(), 27u);
+    for (std::size_t cut : {1, 4, 8}) {
+        const std::vector<unsigned char> shorter(gz.begin(), gz.end() - static_cast<long>(cut));
+        const auto path = dir / ("cut" + std::to_string(cut) + ".nrrd");
+        test::writeFile(path, header, shorter);
+        test::expectInputError(path, "cut short");
+    }
+}
+
+TEST(HostileMetaImage, NDimsDimSizeAndHeaderSizeMustAgree) {
+    const auto dir = test::scratchDir();
+    const auto data = test::encode(std::vector<float>(27, 100.0f), ScalarType::Float32);
+    const auto mhd = [&](const std::string& name, const std::string& lines) {
+        test::writeFile(
+            dir / name,
+            "ObjectType = Image\n" + lines + "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n",
+            data);
+        return dir / name;
+    };
+    EXPECT_EQ(loadVolume(mhd("ok.mhd", "NDims = 3\nDimSize = 3 3 3\n")).dims[2], 3);
+    test::expectInputError(mhd("nd2.mhd", "NDims = 2\nDimSize = 3 3 3\n"), "for NDims 2");
+    test::expectInputError(mhd("nd4.mhd", "NDims = 4\nDimSize = 3 3 3\n"), "for NDims 4");
+    test::expectInputError(mhd("ndabc.mhd", "NDims = abc\nDimSize = 3 3 3\n"), "NDims");
+    test::expectInputError(mhd("none.mhd", "DimSize = 3 3 3\n"), "lacks NDims");
+    test::expectInputError(mhd("big.mhd", "NDims = 3\nDimSize = 3 3 1e20\n"), "DimSize");
+    test::expectInputError(mhd("hs.mhd", "NDims = 3\nDimSize = 3 3 3\nHeaderSize = -5\n"),
+                           "HeaderSize");
+    test::expectInputError(mhd("sp.mhd", "NDims = 3\nDimSize = 3 3 3\nElementSpacing = 1 1\n"),
+                           "ElementSpacing");
+}
+
+TEST(HostileNifti, ANonFiniteFrameInUseIsRefused) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::int16_t sform = 1;
+    const auto path = niftiWith("srow.nii", 254, &sform, 2);
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(280);
+    f.write(reinterpret_cast<const char*>(&nan), 4);
+    f.close();
+    test::expectInputError(path, "sform");
+}
+
 }  // namespace
 }  // namespace tfs

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "io_test_files.h"
@@ -93,6 +95,26 @@ TEST(VtiErrors, VectorDataMislabelledGarbageTruncatedAndEmpty) {
     empty->SetDimensions(4, 4, 4);
     writeVti(empty, dir / "empty.vti", Mode::Appended);
     test::expectInputError(dir / "empty.vti", "holds no scalar voxel data");
+}
+
+TEST(VtiErrors, ARawAppendedBlockClaimingMoreThanTheExtentIsRefused) {
+    // Issue 17: a block header of 0xFFFFFFF0 bytes for a 60-voxel array loaded without a word.
+    const auto path = test::scratchDir() / "raw.vti";
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(test::rampImage(kDims, VTK_SHORT, 0.0f));
+    writer->SetFileName(path.string().c_str());
+    writer->SetCompressorTypeToNone();
+    writer->SetEncodeAppendedData(0);
+    ASSERT_EQ(writer->Write(), 1);
+    EXPECT_EQ(loadVolume(path).dims, kDims);
+    std::ifstream in(path, std::ios::binary);
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    in.close();
+    const auto underscore = text.find('_', text.find("<AppendedData"));
+    ASSERT_NE(underscore, std::string::npos);
+    for (int i = 1; i <= 4; ++i) text[underscore + i] = i == 1 ? '\xF0' : '\xFF';
+    test::writeFile(path, text);
+    test::expectInputError(path, "claims 4294967280 bytes");
 }
 
 }  // namespace

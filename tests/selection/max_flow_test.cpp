@@ -1,6 +1,6 @@
-// The lazy-snapping graph cut's solver (private to the module) against brute force: on random
+// The lazy-snapping graph cut's solver against brute force: on random
 // small graphs its cut must cost exactly the cheapest of all 2^n labellings.
-#include "../../engine/src/selection/max_flow.h"
+#include "tfs/selection/max_flow.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <array>
 #include <random>
 
-namespace tfs::selection_detail {
+namespace tfs {
 namespace {
 
 TEST(MaxFlow, CutsAsCheaplyAsBruteForce) {
@@ -52,4 +52,4 @@ TEST(MaxFlow, CutsAsCheaplyAsBruteForce) {
 }
 
 }  // namespace
-}  // namespace tfs::selection_detail
+}  // namespace tfs

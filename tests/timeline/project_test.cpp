@@ -115,6 +115,23 @@ TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
     for (const char* fps : {"1e9", "1e-300", "0"})
         EXPECT_NE(error(withFps(fps)).find("fps: must lie in [1, 240]"), std::string::npos) << fps;
     EXPECT_NE(error(text("", "10", "2")).find("made by a newer tfstudio"), std::string::npos);
+    // A value of the wrong type names its field the way the docs write it (issue 17).
+    EXPECT_EQ(error(withFps("\"fast\"")), "p.json: fps: expected a number, got a string");
+    std::string badEasing = text();
+    badEasing.replace(badEasing.find("\"smoothstep\""), 12, "7");
+    EXPECT_EQ(error(badEasing), "p.json: segments[1].easing: expected a string, got a number");
+    // Read as something else without a word before (issue 17).
+    for (const char* version : {"-1", "0", "1e20", "1.5"})
+        EXPECT_NE(error(text("", "10", version)).find("version"), std::string::npos) << version;
+    EXPECT_NE(
+        error(text(R"(, "fisheye": {"focus": 1.5})")).find("fisheye.focus: must be a keyframe"),
+        std::string::npos);
+    EXPECT_NE(error(text(R"(, "lod": [{"merge": [0.5, 1]}])")).find("lod[0].merge"),
+              std::string::npos);
+    std::string fisheyeCamera = text();
+    fisheyeCamera.replace(fisheyeCamera.find("\"zoom\": 1.5"), 11,
+                          "\"zoom\": 1.5, \"projection\": \"fisheye\"");
+    EXPECT_NE(error(fisheyeCamera).find("camera.projection: 'fisheye'"), std::string::npos);
     std::filesystem::remove(dir / "tf" / "b.json");
     const std::string missing = error(text());
     EXPECT_NE(missing.find("p.json: keyframes[1].tf"), std::string::npos) << missing;

@@ -7,6 +7,7 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/json_error.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs::timeline {
@@ -115,11 +116,31 @@ Camera parseCamera(const json& j, const std::string& what, const std::string& fi
     c.elevation = j.value("elevation", 0.0);
     c.roll = j.value("roll", 0.0);
     c.zoom = j.value("zoom", 1.0);
-    if (j.value("projection", std::string("orthographic")) == "perspective")
+    const std::string projection = j.value("projection", std::string("orthographic"));
+    if (projection == "perspective")
         c.projection = Projection::Perspective;
+    else if (projection != "orthographic")
+        throw InputError(what, field + ".projection: '" + projection +
+                                   "' (expected orthographic or perspective)");
     c.viewAngle = j.value("view_angle", 30.0);
     if (!(c.zoom > 0)) throw InputError(what, field + ".zoom: must be > 0");
     return c;
+}
+
+// Indices and counts: whole numbers only (a 1.5 would be truncated to 1 without a word).
+std::vector<int> wholeNumbers(const json& object, const char* key, const std::string& what,
+                              const std::string& field) {
+    std::vector<int> out;
+    if (!object.contains(key)) return out;
+    const json& list = object[key];
+    if (!list.is_array()) throw InputError(what, field + "." + key + ": must be an array");
+    for (const json& x : list) {
+        if (!x.is_number_integer() || std::fabs(x.get<double>()) > 1e6)
+            throw InputError(what,
+                             field + "." + key + ": must hold keyframe indices, got " + x.dump());
+        out.push_back(x.get<int>());
+    }
+    return out;
 }
 
 json cameraJson(const Camera& c) {
@@ -179,13 +200,16 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
     try {
         j = json::parse(text);
     } catch (const json::exception& e) {
-        throw InputError(what, std::string("not valid JSON: ") + e.what());
+        throw InputError(what, "not valid JSON: " + jsonErrorMessage(e.what()));
     }
     if (!j.is_object()) throw InputError(what, "a project must be a JSON object");
     try {
-        const int version = j.value("version", 1);
+        const json& v = j.contains("version") ? j["version"] : json(1);
+        if (!v.is_number_integer() || v.get<double>() < 1)
+            throw InputError(what, "version: must be a whole number >= 1, got " + v.dump());
+        const double version = v.get<double>();
         if (version > kProjectVersion)
-            throw InputError(what, "version " + std::to_string(version) +
+            throw InputError(what, "version " + v.dump() +
                                        " was made by a newer tfstudio (this one reads up to " +
                                        std::to_string(kProjectVersion) + ")");
         Animation a;
@@ -209,7 +233,9 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
         for (std::size_t k = 0; k < j["keyframes"].size(); ++k)
             a.keyframes.push_back(parseKeyframe(j["keyframes"][k], folder, what,
                                                 "keyframes[" + std::to_string(k) + "]"));
-        const json segments = j.value("segments", json::array());
+        // References, not copies: a copy would lose the path JSON_DIAGNOSTICS reports.
+        static const json kNone = json::array();
+        const json& segments = j.contains("segments") ? j["segments"] : kNone;
         for (std::size_t s = 0; s < segments.size(); ++s) {
             const std::string field = "segments[" + std::to_string(s) + "]";
             Segment seg;
@@ -227,22 +253,26 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
                                      what + ": " + field + ".easing");
             a.segments.push_back(seg);
         }
-        for (const json& m : j.value("lod", json::array())) {
+        for (const json& m : j.contains("lod") ? j["lod"] : kNone) {
             LodMerge lod;
-            lod.merge = m.value("merge", std::vector<int>{});
+            lod.merge = wholeNumbers(m, "merge", what, "lod[" + std::to_string(a.lod.size()) + "]");
             lod.votes = m.value("votes", std::vector<double>(lod.merge.size(), 1.0));
             a.lod.push_back(lod);
         }
         if (j.contains("fisheye")) {
             Fisheye f;
-            f.focus = j["fisheye"].value("focus", 0);
+            const json& focus = j["fisheye"].contains("focus") ? j["fisheye"]["focus"] : json(0);
+            if (!focus.is_number_integer() || std::fabs(focus.get<double>()) > 1e6)
+                throw InputError(what,
+                                 "fisheye.focus: must be a keyframe index, got " + focus.dump());
+            f.focus = focus.get<int>();
             f.distortion = j["fisheye"].value("distortion", 3.0);
             a.fisheye = f;
         }
         validate(a, what);
         return a;
     } catch (const json::exception& e) {
-        throw InputError(what, std::string("wrong type: ") + e.what());
+        throw InputError(what, jsonErrorMessage(e.what()));
     }
 }
 

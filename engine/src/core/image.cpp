@@ -1,5 +1,7 @@
 #include "tfs/core/image.h"
 
+#include <png.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <opencv2/core.hpp>
@@ -24,17 +26,42 @@ void writeEncoded(const std::filesystem::path& path, const cv::Mat& mat) {
                     std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
-cv::Mat decode(const std::filesystem::path& path) {
+// Read through libpng's simplified API rather than OpenCV: it keeps libpng's errors and
+// warnings in the png_image (OpenCV lets them print "libpng error: ..." lines on stderr before
+// our one-line message). Alpha is dropped, not composited, as OpenCV's IMREAD_COLOR did.
+struct DecodedPng {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+
+DecodedPng decode(const std::filesystem::path& path) {
     const std::string bytes = readFile(path);
-    cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-    cv::Mat mat;
-    try {
-        mat = cv::imdecode(raw, cv::IMREAD_COLOR);
-    } catch (const cv::Exception&) {
-        mat.release();
-    }
-    if (mat.empty()) throw InputError(path.string(), "not a readable PNG image");
-    return mat;
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    struct Guard {
+        png_image* png;
+        ~Guard() { png_image_free(png); }
+    } guard{&png};
+    const auto problem = [&](const char* what) {
+        const std::string detail = png.message[0] != '\0' ? png.message : "";
+        return InputError(path.string(),
+                          std::string(what) + (detail.empty() ? "" : " (" + detail + ")"));
+    };
+    if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
+        throw problem("not a readable PNG image");
+    // The same bound as every image the product makes: a header cannot make us allocate more.
+    if (png.width < 1 || png.height < 1 || png.width > 16384 || png.height > 16384)
+        throw InputError(path.string(), "PNG of " + std::to_string(png.width) + "x" +
+                                            std::to_string(png.height) +
+                                            " pixels is outside 1..16384 on a side");
+    png.format = PNG_FORMAT_RGBA;
+    DecodedPng out;
+    out.width = static_cast<int>(png.width);
+    out.height = static_cast<int>(png.height);
+    out.rgba.resize(PNG_IMAGE_SIZE(png));
+    if (!png_image_finish_read(&png, nullptr, out.rgba.data(), 0, nullptr))
+        throw problem("corrupt PNG image");
+    return out;
 }
 
 }  // namespace
@@ -61,23 +88,20 @@ void writePng(const std::filesystem::path& path, const Mask& mask) {
 }
 
 Image readPng(const std::filesystem::path& path) {
-    cv::Mat bgr = decode(path);
-    Image image(bgr.cols, bgr.rows);
-    cv::Mat rgb(bgr.rows, bgr.cols, CV_8UC3, image.rgb.data());
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    const DecodedPng png = decode(path);
+    Image image(png.width, png.height);
+    const std::size_t n = static_cast<std::size_t>(png.width) * png.height;
+    for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = png.rgba[4 * i + c];
     return image;
 }
 
 Mask readMaskPng(const std::filesystem::path& path) {
-    cv::Mat bgr = decode(path);
-    Mask mask(bgr.cols, bgr.rows);
-    for (int y = 0; y < bgr.rows; ++y) {
-        const auto* row = bgr.ptr<cv::Vec3b>(y);
-        for (int x = 0; x < bgr.cols; ++x) {
-            const auto& p = row[x];
-            mask.values[static_cast<std::size_t>(y) * bgr.cols + x] =
-                (p[0] > 127 || p[1] > 127 || p[2] > 127) ? 255 : 0;
-        }
+    const DecodedPng png = decode(path);
+    Mask mask(png.width, png.height);
+    for (std::size_t i = 0; i < mask.values.size(); ++i) {
+        const std::uint8_t* p = &png.rgba[4 * i];
+        mask.values[i] = (p[0] > 127 || p[1] > 127 || p[2] > 127) ? 255 : 0;
     }
     return mask;
 }

@@ -7,6 +7,7 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/json_error.h"
 #include "tfs/core/mask_ops.h"
 #include "tfs/edit/energy.h"
 #include "tfs/optimize/optimizer.h"
@@ -196,7 +197,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
     try {
         j = json::parse(text);
     } catch (const json::parse_error& e) {
-        throw InputError(what, std::string("not valid JSON (") + e.what() + ")");
+        throw InputError(what, "not valid JSON (" + jsonErrorMessage(e.what()) + ")");
     }
     const SpecReader r(baseDir, what);
     r.allowOnly(j, "",
@@ -255,7 +256,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
                     r.fail("tf_kind", "is \"" + spec.tfKind + "\" but " + s.label + " is a " +
                                           (is2D(s.tf) ? "2D" : "1D") + " TF");
     } catch (const json::exception& e) {
-        throw InputError(what, std::string("wrong value type (") + e.what() + ")");
+        throw InputError(what, jsonErrorMessage(e.what()));
     }
     try {
         (void)parseEnergy(spec.request.metric);

@@ -262,7 +262,9 @@ void runCase(const ValidityCase& c, const PreparedVolume& volume, const std::str
     }
     if (problem && !options.imageDir.empty()) {
         const auto dir = options.imageDir / safeName(energy);
-        std::filesystem::create_directories(dir);
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw InputError(dir.string(), "cannot create the folder: " + ec.message());
         writeSheet(c, scored, dir / (safeName(c.name) + ".png"));
     }
 }

@@ -4,6 +4,7 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/json_error.h"
 #include "tfs/edit/validity.h"
 #include "tfs/tf/tf_io.h"
 
@@ -171,7 +172,7 @@ ValiditySuite loadValiditySuite(const std::filesystem::path& path) {
     try {
         j = json::parse(content);
     } catch (const json::parse_error& e) {
-        throw InputError(path.string(), std::string("not valid JSON (") + e.what() + ")");
+        throw InputError(path.string(), "not valid JSON (" + jsonErrorMessage(e.what()) + ")");
     }
     const SuiteReader r(path);
     r.allowOnly(j, "suite", {"version", "about", "cases"});
@@ -189,7 +190,7 @@ ValiditySuite loadValiditySuite(const std::filesystem::path& path) {
                     r.fail(where, "a second case named '" + suite.cases.back().name + "'");
         }
     } catch (const json::exception& e) {
-        throw InputError(path.string(), std::string("wrong value type (") + e.what() + ")");
+        throw InputError(path.string(), jsonErrorMessage(e.what()));
     }
     return suite;
 }

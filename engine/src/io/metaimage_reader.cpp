@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -115,10 +116,21 @@ Volume readMetaImage(const fs::path& path) {
     Volume volume;
     volume.source = file;
     volume.sourceType = metaType(required("elementtype", "ElementType"), file);
+    const std::string ndimsText = required("ndims", "NDims");
+    const auto ndims = numbers(ndimsText, file, "NDims");
+    if (ndims.size() != 1 || !(ndims[0] >= 1 && ndims[0] <= 16) || std::floor(ndims[0]) != ndims[0])
+        throw InputError(file, "MetaImage NDims must be a whole number, got '" + ndimsText + "'");
+    const auto n = static_cast<std::size_t>(ndims[0]);
     const auto sizes = numbers(required("dimsize", "DimSize"), file, "DimSize");
-    if (sizes.empty() || sizes.size() > 4 || (sizes.size() == 4 && sizes[3] != 1.0))
-        throw InputError(file, "holds " + std::to_string(sizes.size()) +
-                                   "-D data; only 3-D scalar volumes are supported");
+    if (sizes.size() != n)
+        throw InputError(file, "MetaImage DimSize lists " + std::to_string(sizes.size()) +
+                                   " sizes for NDims " + std::to_string(n));
+    if (n != 3 && !(n == 4 && sizes[3] == 1.0))
+        throw InputError(
+            file, "holds " + std::to_string(n) + "-D data; only 3-D scalar volumes are supported");
+    for (double d : sizes)
+        if (!(d >= 1 && d <= std::numeric_limits<int>::max()) || std::floor(d) != d)
+            throw InputError(file, "MetaImage DimSize values must be whole numbers >= 1");
     if (auto channels = field({"elementnumberofchannels"});
         channels && std::atoi(channels->c_str()) != 1)
         throw InputError(file, "holds " + *channels +
@@ -127,8 +139,14 @@ Volume readMetaImage(const fs::path& path) {
         numbers(field({"elementspacing", "elementsize"}).value_or(""), file, "ElementSpacing");
     const auto origin =
         numbers(field({"offset", "origin", "position"}).value_or(""), file, "Offset");
+    if (!spacing.empty() && spacing.size() != n)
+        throw InputError(file, "MetaImage ElementSpacing lists " + std::to_string(spacing.size()) +
+                                   " values for NDims " + std::to_string(n));
+    if (!origin.empty() && origin.size() != n)
+        throw InputError(file, "MetaImage Offset lists " + std::to_string(origin.size()) +
+                                   " values for NDims " + std::to_string(n));
     for (std::size_t a = 0; a < 3; ++a) {
-        volume.dims[a] = a < sizes.size() ? static_cast<int>(sizes[a]) : 1;
+        volume.dims[a] = static_cast<int>(sizes[a]);
         if (a < spacing.size()) volume.spacing[a] = spacing[a];
         if (a < origin.size()) volume.origin[a] = origin[a];
     }
@@ -144,7 +162,12 @@ Volume readMetaImage(const fs::path& path) {
         isTrue(field({"binarydatabyteordermsb", "elementbyteordermsb"}).value_or("false"));
     const bool binary = isTrue(field({"binarydata"}).value_or("true"));
     const bool compressed = isTrue(field({"compresseddata"}).value_or("false"));
-    const long long headerSize = std::atoll(field({"headersize"}).value_or("0").c_str());
+    const std::string headerSizeText = field({"headersize"}).value_or("0");
+    char* headerSizeEnd = nullptr;
+    const long long headerSize = std::strtoll(headerSizeText.c_str(), &headerSizeEnd, 10);
+    if (headerSizeEnd == headerSizeText.c_str() || *headerSizeEnd != '\0' || headerSize < -1)
+        throw InputError(
+            file, "MetaImage HeaderSize must be -1 or a byte count, got '" + headerSizeText + "'");
     std::uintmax_t offset = local ? header.localDataOffset : 0;
     try {
         if (!binary) {

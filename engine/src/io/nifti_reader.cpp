@@ -111,6 +111,23 @@ void checkNiftiHeader(const std::filesystem::path& path, const std::string& file
     const double inter = v2 ? field<double>(h, 184, swap) : field<float>(h, 116, swap);
     if (!std::isfinite(slope) || !std::isfinite(inter))
         throw InputError(file, "NIfTI intensity scale (scl_slope, scl_inter) is not finite");
+    // A frame in use must be finite: VTK would hand its NaNs on as the volume's geometry.
+    const int qformCode =
+        v2 ? field<std::int32_t>(h, 344, swap) : field<std::int16_t>(h, 252, swap);
+    const int sformCode =
+        v2 ? field<std::int32_t>(h, 348, swap) : field<std::int16_t>(h, 254, swap);
+    const auto finiteRun = [&](std::size_t offset, int count) {
+        for (int i = 0; i < count; ++i) {
+            const double v =
+                v2 ? field<double>(h, offset + 8 * i, swap) : field<float>(h, offset + 4 * i, swap);
+            if (!std::isfinite(v)) return false;
+        }
+        return true;
+    };
+    if (qformCode > 0 && !finiteRun(v2 ? 352 : 256, 6))
+        throw InputError(file, "NIfTI qform (quatern_b..qoffset_z) holds a non-finite number");
+    if (sformCode > 0 && !finiteRun(v2 ? 400 : 280, 12))
+        throw InputError(file, "NIfTI sform (srow_x, srow_y, srow_z) holds a non-finite number");
 }
 
 }  // namespace

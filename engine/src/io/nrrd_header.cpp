@@ -225,6 +225,24 @@ NrrdHeader parseNrrdHeader(const fs::path& path) {
     const auto spacingWords = words(field({"spacings"}).value_or(""));
     const auto directions =
         vectors(field({"space directions"}).value_or(""), file, "space directions");
+    // Per-axis fields list one entry per axis (NRRD spec); fewer or more means the header was
+    // written for other data, and guessing the missing axes would mis-scale the volume.
+    if (!spacingWords.empty() && static_cast<long long>(spacingWords.size()) != dimension)
+        throw InputError(file, "NRRD 'spacings' lists " + std::to_string(spacingWords.size()) +
+                                   " values for dimension " + std::to_string(dimension));
+    if (!directions.empty() && static_cast<long long>(directions.size()) != dimension)
+        throw InputError(file, "NRRD 'space directions' lists " +
+                                   std::to_string(directions.size()) + " entries for dimension " +
+                                   std::to_string(dimension));
+    for (const auto& d : directions) {
+        if (!d) continue;
+        if (d->size() != 3)
+            throw InputError(file, "NRRD 'space directions' vectors must have 3 components, got " +
+                                       std::to_string(d->size()));
+        for (double c : *d)
+            if (!std::isfinite(c))
+                throw InputError(file, "NRRD 'space directions' holds a non-finite component");
+    }
 
     // Keep the spatial axes; an axis of size 1 of any kind can be dropped without touching the
     // data layout. Anything else is vector or 4-D data.
@@ -251,15 +269,21 @@ NrrdHeader parseNrrdHeader(const fs::path& path) {
             for (double c : *directions[a]) norm2 += c * c;
             header.spacing[spatial] = std::sqrt(norm2);
         } else if (a < static_cast<long long>(spacingWords.size())) {
+            // "nan" is the spec's "no spacing known" and keeps 1 mm; infinity is an error.
             const double s = number(spacingWords[a], file, "spacings");
+            if (std::isinf(s))
+                throw InputError(
+                    file, "NRRD 'spacings' value '" + spacingWords[a] + "' is not a finite number");
             if (std::isfinite(s)) header.spacing[spatial] = std::abs(s);
         }
         ++spatial;
     }
     if (auto origin = field({"space origin"})) {
         const auto v = vectors(*origin, file, "space origin");
-        if (v.size() == 1 && v[0])
-            for (std::size_t i = 0; i < 3 && i < v[0]->size(); ++i) header.origin[i] = (*v[0])[i];
+        if (v.size() != 1 || !v[0] || v[0]->size() != 3)
+            throw InputError(
+                file, "NRRD 'space origin' must be one vector of 3 numbers, got '" + *origin + "'");
+        for (std::size_t i = 0; i < 3; ++i) header.origin[i] = (*v[0])[i];
     }
 
     const std::string encoding = lowerCase(field({"encoding"}).value_or("raw"));

@@ -222,6 +222,10 @@ void inflateVoxels(const fs::path& path, std::uintmax_t offset, std::size_t skip
     if (pull(chunk.data(), 64, false) > 0)
         throw InputError(file, "gzip data holds more than the " + bytesText(skip + need) +
                                    " that dimensions and type need");
+    // All voxels but no end of stream: the trailer with the checksum is missing, so nothing
+    // vouches for the data (a download cut short ends like this).
+    if (!ended)
+        throw InputError(file, "gzip data is cut short: the stream's end and checksum are missing");
 }
 
 void readAsciiVoxels(const fs::path& path, std::uintmax_t offset, std::size_t count,

@@ -6,9 +6,9 @@
 #include <opencv2/core.hpp>
 
 #include "cv_bridge.h"
-#include "max_flow.h"
 #include "superpixels.h"
 #include "tfs/core/error.h"
+#include "tfs/selection/max_flow.h"
 
 namespace tfs {
 

@@ -1,10 +1,10 @@
-#include "max_flow.h"
+#include "tfs/selection/max_flow.h"
 
 #include <algorithm>
 #include <limits>
 #include <queue>
 
-namespace tfs::selection_detail {
+namespace tfs {
 
 namespace {
 constexpr double kEpsilon = 1e-9;
@@ -78,4 +78,4 @@ double MaxFlow::solve() {
     return flow;
 }
 
-}  // namespace tfs::selection_detail
+}  // namespace tfs

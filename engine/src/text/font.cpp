@@ -26,7 +26,8 @@ std::filesystem::path defaultFontPath() {
         if (std::filesystem::is_regular_file(c, ec)) return c;
         tried += (tried.empty() ? "" : ", ") + std::string(c);
     }
-    throw Error("no font found (tried " + tried + "; install fonts-dejavu-core or set TFS_FONT)");
+    throw EnvironmentError("no font found (tried " + tried +
+                           "; install fonts-dejavu-core or set TFS_FONT)");
 }
 
 namespace {
@@ -126,7 +127,7 @@ Font::Font(int pixelHeight, const std::filesystem::path& file) : impl_(std::make
     impl_->library.reset(library);
     FT_Face face = nullptr;
     if (FT_New_Face(library, file.c_str(), 0, &face) != 0)
-        throw Error(file.string() + ": not a font FreeType can read (or missing)");
+        throw EnvironmentError(file.string() + ": not a font FreeType can read (or missing)");
     impl_->face.reset(face);
     if (FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(pixelHeight)) != 0)
         throw Error(file.string() + ": cannot be scaled to " + std::to_string(pixelHeight) + " px");

@@ -9,6 +9,7 @@
 #include "tf_projection.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/json_error.h"
 
 namespace tfs {
 
@@ -214,7 +215,7 @@ TransferFunction parseTransferFunction(const std::string& json, const std::strin
         fail(what, "not valid JSON (byte " + std::to_string(e.byte) + ": " +
                        parseDetail(e.what(), true) + ")");
     } catch (const Json::exception& e) {
-        fail(what, "not valid JSON (" + parseDetail(e.what(), false) + ")");
+        fail(what, "not valid JSON (" + jsonErrorMessage(e.what()) + ")");
     }
     const Json* preset = &doc;
     if (doc.is_array()) {

@@ -25,6 +25,7 @@
 #include "message_bar.h"
 #include "render_controller.h"
 #include "studio_model.h"
+#include "tf_curve_editor.h"
 #include "tf_panel.h"
 #include "tf_widget_editor.h"
 #include "tfs/selection/masks.h"
@@ -71,6 +72,15 @@ class StallMeter {
     qint64 longest_ = 0;
 };
 
+/// The promise is 100 ms on an idle machine. The tour runs beside other tests on 2 shared cores,
+/// so it allows 250 ms (TFS_STALL_BUDGET_MS overrides): a search or tween on the GUI thread
+/// blocks for seconds and fails it; the scheduler's hiccups on a loaded machine do not.
+qint64 stallBudgetMs() {
+    bool ok = false;
+    const qint64 budget = qEnvironmentVariableIntValue("TFS_STALL_BUDGET_MS", &ok);
+    return ok && budget > 0 ? budget : 250;
+}
+
 bool fail(const char* what) {
     std::fprintf(stderr, "tfstudio --screenshot: %s\n", what);
     return false;
@@ -109,11 +119,14 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
         return fail("the edit did not finish");
     std::fprintf(stderr, "longest event-loop gap during the edit: %lld ms\n",
                  static_cast<long long>(editStall->longestMs()));
+    if (editStall->longestMs() > stallBudgetMs())
+        return fail("the event loop stalled during the edit (longer than the budget)");
     editStall.reset();
     if (!idle(window) || !save(window, dir, "edit.png")) return false;
 
     window.tabs()->setCurrentWidget(window.tfPanel());
-    waitUntil([] { return false; }, 300);  // the histogram arrives from a worker
+    if (!waitUntil([&] { return window.tfPanel()->editor()->hasHistogram(); }, 30000))
+        return fail("the histogram did not arrive");
     if (!save(window, dir, "tf-editor.png")) return false;
     {
         // A 2D TF shows the widget editor: one widget on bone, one on the skin's boundary.
@@ -135,7 +148,9 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
     timeline->addKeyframe(*model->targetTf(), "edit");
     timeline->addKeyframe(model->sources()[1].tf, "bone");
     window.tabs()->setCurrentWidget(window.timelinePanel());
-    waitUntil([] { return false; }, 200);  // the tab's first layout and paint, not the tweens
+    // The tab's first layout and paint, before the tweens start.
+    if (!waitUntil([&] { return window.timelinePanel()->isVisible(); }, 5000))
+        return fail("the timeline tab did not show");
     auto tweenStall = std::make_unique<StallMeter>();
     window.timelinePanel()->generate();
     if (!waitUntil([&] { return !window.timelinePanel()->runner()->running(); }, 120000) ||
@@ -143,6 +158,8 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
         return fail("the tweens did not finish");
     std::fprintf(stderr, "longest event-loop gap during the tweens: %lld ms\n",
                  static_cast<long long>(tweenStall->longestMs()));
+    if (tweenStall->longestMs() > stallBudgetMs())
+        return fail("the event loop stalled during the tweens (longer than the budget)");
     tweenStall.reset();
     waitUntil([&] { return !window.timelinePanel()->thumbnailRenderer()->busy(); }, 30000);
     TimelinePanel* panel = window.timelinePanel();

@@ -21,6 +21,8 @@ class TfCurveEditor : public QWidget {
     /// Counts in equal bins over [lo, hi] (drawn on a log scale) and the value range shown.
     void setHistogram(std::vector<std::size_t> counts, double lo, double hi);
     void setRange(double lo, double hi);
+    /// Whether a histogram has arrived (it is computed by a worker after the volume opens).
+    [[nodiscard]] bool hasHistogram() const { return !histogram_.empty(); }
     QSize sizeHint() const override { return {640, 300}; }
 
     /// Widget coordinates of an opacity point (tests drive the editor through them).

@@ -62,7 +62,9 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       runner_(new TweenRunner(this)),
       thumbs_(new AsyncRenderer(this)),
       keys_(new QListWidget(this)),
+      addKey_(new QPushButton(tr("Add target as keyframe"), this)),
       removeKey_(new QPushButton(tr("Remove keyframe"), this)),
+      mergeKeys_(new QPushButton(tr("Merge selected (LOD)"), this)),
       table_(new SegmentTable(this)),
       generate_(new QPushButton(tr("Generate tweens"), this)),
       cancel_(new QPushButton(tr("Cancel"), this)),
@@ -78,14 +80,22 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       hold_(new QDoubleSpinBox(this)),
       timer_(new QTimer(this)),
       votes_(new VoteTable(this)) {
+    configureWidgets();
+    buildLayout();
+    connectKeyframes();
+    connectRuler();
+    connectRunner();
+    connectPlayback();
+    showSettings();
+}
+
+void TimelinePanel::configureWidgets() {
     keys_->setViewMode(QListView::IconMode);
     keys_->setFlow(QListView::LeftToRight);
     keys_->setWrapping(false);
     keys_->setIconSize({96, 96});
     keys_->setFixedHeight(140);
-    auto* addKey = new QPushButton(tr("Add target as keyframe"), this);
-    auto* mergeKeys = new QPushButton(tr("Merge selected (LOD)"), this);
-    mergeKeys->setToolTip(tr("Fuse successive keyframes (ctrl/shift-click to select) into one"));
+    mergeKeys_->setToolTip(tr("Fuse successive keyframes (ctrl/shift-click to select) into one"));
     keys_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     cancel_->setEnabled(false);
     // The ranges are the project file's (timeline::validate): a box that clamped a file's value
@@ -98,11 +108,18 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     distortion_->setToolTip(tr("Fisheye distortion around the selected keyframe (0 = off)"));
     preview_->setPlaceholder(tr("Generate the tweens to preview the animation"));
     scrub_->setEnabled(false);
+    hold_->setRange(0, 3600);
+    hold_->setSingleStep(0.25);
+    hold_->setSuffix(tr(" s"));
+    votes_->setMaximumHeight(110);
+    timer_->setSingleShot(true);
+}
 
+void TimelinePanel::buildLayout() {
     auto* keyButtons = new QHBoxLayout;
-    keyButtons->addWidget(addKey);
+    keyButtons->addWidget(addKey_);
     keyButtons->addWidget(removeKey_);
-    keyButtons->addWidget(mergeKeys);
+    keyButtons->addWidget(mergeKeys_);
     keyButtons->addStretch(1);
     auto* form = new QFormLayout;
     form->addRow(tr("Frame size"), frameSize_);
@@ -112,7 +129,6 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     auto* runButtons = new QHBoxLayout;
     runButtons->addWidget(generate_);
     runButtons->addWidget(cancel_);
-    votes_->setMaximumHeight(110);
     auto* left = new QVBoxLayout;
     left->addWidget(new QLabel(tr("<b>LOD votes</b> (selected keyframes)"), this));
     left->addWidget(votes_);
@@ -137,19 +153,16 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     layout->addWidget(keys_);
     layout->addLayout(keyButtons);
     layout->addLayout(middle, 1);
+}
 
-    connect(addKey, &QPushButton::clicked, this, &TimelinePanel::addTargetAsKeyframe);
+void TimelinePanel::connectKeyframes() {
+    connect(addKey_, &QPushButton::clicked, this, &TimelinePanel::addTargetAsKeyframe);
     connect(removeKey_, &QPushButton::clicked, this, &TimelinePanel::removeKeyframe);
-    connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
-    connect(mergeKeys, &QPushButton::clicked, this, &TimelinePanel::mergeSelected);
-    connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
+    connect(mergeKeys_, &QPushButton::clicked, this, &TimelinePanel::mergeSelected);
     connect(frameSize_, &QSpinBox::valueChanged, timeline_, &TimelineModel::setFrameSize);
     connect(fps_, &QDoubleSpinBox::valueChanged, timeline_, &TimelineModel::setFps);
     connect(distortion_, &QDoubleSpinBox::valueChanged, this,
             [this](double d) { timeline_->setFisheye(std::max(0, keys_->currentRow()), d); });
-    hold_->setRange(0, 3600);
-    hold_->setSingleStep(0.25);
-    hold_->setSuffix(tr(" s"));
     connect(hold_, &QDoubleSpinBox::valueChanged, this,
             [this](double s) { timeline_->setHold(keys_->currentRow(), s); });
     // The selected keyframe is the fisheye's focus.
@@ -157,27 +170,6 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         if (row < 0) return;
         timeline_->setFisheye(row, timeline_->fisheyeDistortion());
         showSettings();
-    });
-    connect(ruler_, &DurationRuler::frameClicked, scrub_, &QSlider::setValue);
-    // Dragging a keyframe's edge on the ruler changes its hold live; the release is one undo step.
-    // The frames may be older than the keyframes (one removed since): a stale key is ignored.
-    auto known = [this](int key) { return key >= 0 && key < int(timeline_->keyframes().size()); };
-    connect(ruler_, &DurationRuler::retimeStarted, this, [this, known](int key) {
-        retimeKey_ = known(key) ? key : -1;
-        if (retimeKey_ >= 0) holdAtPress_ = timeline_->keyframes()[key].hold;
-    });
-    connect(ruler_, &DurationRuler::retiming, this, [this](int key, double added) {
-        if (key != retimeKey_) return;
-        timeline_->setHold(key, holdAtPress_ + added);
-        if (key == keys_->currentRow()) showValue(hold_, timeline_->keyframes()[key].hold);
-    });
-    connect(ruler_, &DurationRuler::retimeFinished, this, [this](int key) {
-        if (key != retimeKey_) return;
-        retimeKey_ = -1;
-        const double after = timeline_->keyframes()[key].hold;
-        if (after == holdAtPress_) return;
-        studio_->undoStack()->push(new SetHoldCommand(timeline_, key, holdAtPress_, after,
-                                                      tr("Retime keyframe %1").arg(key + 1)));
     });
     connect(keys_, &QListWidget::itemSelectionChanged, this, &TimelinePanel::updateVotes);
     connect(table_, &SegmentTable::segmentEdited, timeline_, &TimelineModel::setSegment);
@@ -199,6 +191,35 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     connect(studio_, &StudioModel::volumeChanged, this, &TimelinePanel::renderThumbnails);
     connect(thumbs_, &AsyncRenderer::rendered, this,
             [this](int i, const QImage& image) { timeline_->setThumbnail(i, image); });
+}
+
+void TimelinePanel::connectRuler() {
+    connect(ruler_, &DurationRuler::frameClicked, scrub_, &QSlider::setValue);
+    // Dragging a keyframe's edge on the ruler changes its hold live; the release is one undo step.
+    // The frames may be older than the keyframes (one removed since): a stale key is ignored.
+    auto known = [this](int key) { return key >= 0 && key < int(timeline_->keyframes().size()); };
+    connect(ruler_, &DurationRuler::retimeStarted, this, [this, known](int key) {
+        retimeKey_ = known(key) ? key : -1;
+        if (retimeKey_ >= 0) holdAtPress_ = timeline_->keyframes()[key].hold;
+    });
+    connect(ruler_, &DurationRuler::retiming, this, [this](int key, double added) {
+        if (key != retimeKey_) return;
+        timeline_->setHold(key, holdAtPress_ + added);
+        if (key == keys_->currentRow()) showValue(hold_, timeline_->keyframes()[key].hold);
+    });
+    connect(ruler_, &DurationRuler::retimeFinished, this, [this](int key) {
+        if (key != retimeKey_) return;
+        retimeKey_ = -1;
+        const double after = timeline_->keyframes()[key].hold;
+        if (after == holdAtPress_) return;
+        studio_->undoStack()->push(new SetHoldCommand(timeline_, key, holdAtPress_, after,
+                                                      tr("Retime keyframe %1").arg(key + 1)));
+    });
+}
+
+void TimelinePanel::connectRunner() {
+    connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
+    connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
     connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);
@@ -217,6 +238,9 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         idle();
         emit studio_->error(message);
     });
+}
+
+void TimelinePanel::connectPlayback() {
     connect(timeline_, &TimelineModel::durationsChanged, this, [this] {
         showSettings();
         updateRuler();
@@ -239,7 +263,6 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
             timer_->start(0);
         }
     });
-    timer_->setSingleShot(true);
     // Each frame stays for its own display duration (holds, fisheye), then the next one shows.
     connect(timer_, &QTimer::timeout, this, [this] {
         const int n = int(timeline_->frames().size());
@@ -249,7 +272,6 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
         const auto durations = timeline_->displayDurations();
         if (next < int(durations.size())) timer_->start(int(1000 * durations[next]));
     });
-    showSettings();
 }
 
 TimelinePanel::~TimelinePanel() {

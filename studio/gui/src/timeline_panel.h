@@ -62,6 +62,14 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] bool merging() const { return merging_; }
 
   private:
+    // The constructor's steps: the widgets' ranges, the layout, then the connections by area.
+    void configureWidgets();
+    void buildLayout();
+    void connectKeyframes();
+    void connectRuler();
+    void connectRunner();
+    void connectPlayback();
+
     void rebuildKeyframes();
     /// Shows the model's size, rate, fisheye (focus = the selected keyframe) and hold.
     void showSettings();
@@ -74,7 +82,9 @@ class TimelinePanel : public QWidget {
     TweenRunner* runner_;
     AsyncRenderer* thumbs_;
     QListWidget* keys_;
+    QPushButton* addKey_;
     QPushButton* removeKey_;
+    QPushButton* mergeKeys_;
     SegmentTable* table_;
     QPushButton* generate_;
     QPushButton* cancel_;

@@ -23,6 +23,15 @@ class InputError : public Error {
         : Error(file.empty() ? problem : file + ": " + problem) {}
 };
 
+/// The machine refused what a valid request needs: a full disk or quota, an output that cannot
+/// be written, a missing encoder or font. For the user it is input-side (fix the machine, run
+/// again): the CLI reports it like bad input, exit code 2. The message names the path or the
+/// resource.
+class EnvironmentError : public InputError {
+  public:
+    using InputError::InputError;
+};
+
 /// The operation was cancelled through a progress callback.
 class Cancelled : public Error {
   public:

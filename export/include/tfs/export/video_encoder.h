@@ -50,26 +50,27 @@ class VideoEncoder {
     /// frame in memory until finish(), since its one palette is built from all of them.
     /// Throws InputError naming the path: folder missing or unwritable, size <= 0, fps <= 0,
     /// crf out of range (0..51; vp9 0..63) or an unknown x264/x265 preset,
-    /// a PNG sequence's folder that exists and holds other files; Error with av_strerror's text
-    /// when libav refuses (e.g. the codec is not in this FFmpeg build).
+    /// a PNG sequence's folder that exists and holds other files; EnvironmentError (an
+    /// InputError) naming the path when the codec is not in this FFmpeg build or the file
+    /// system refuses; Error with av_strerror's text when libav refuses otherwise.
     VideoEncoder(const std::filesystem::path& path, const EncoderSettings& settings);
     ~VideoEncoder();
     VideoEncoder(const VideoEncoder&) = delete;
     VideoEncoder& operator=(const VideoEncoder&) = delete;
 
     /// Adds a frame shown for `seconds`. Throws InputError when the frame's size differs from
-    /// the settings; Error from libav (e.g. the disk is full).
+    /// the settings; EnvironmentError naming the path when the file system refuses (a full
+    /// disk, a quota, an I/O error); Error from libav otherwise.
     void add(const Image& frame, double seconds);
     /// Flushes the encoder, writes the trailer and renames into place. Throws InputError for zero
-    /// frames ("no frames to encode"), Error from libav.
+    /// frames ("no frames to encode"), EnvironmentError and Error as add().
     void finish();
     /// Encoded frames so far (after repetition).
     [[nodiscard]] int framesWritten() const;
 
   private:
-    friend struct EncoderTesting;  // export/src/encoder_testing.h: a writer that fails (disk full)
-    VideoEncoder(const std::filesystem::path& path, const EncoderSettings& settings,
-                 std::int64_t failWritesAfterBytes);
+    void addFrame(const Image& frame, double seconds);
+    void finishFile();
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

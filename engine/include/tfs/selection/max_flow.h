@@ -3,7 +3,7 @@
 // a few thousand nodes, so simplicity beats Boykov-Kolmogorov's speed on pixel grids.
 #include <vector>
 
-namespace tfs::selection_detail {
+namespace tfs {
 
 class MaxFlow {
   public:
@@ -34,4 +34,4 @@ class MaxFlow {
     std::vector<int> level_, next_;
 };
 
-}  // namespace tfs::selection_detail
+}  // namespace tfs
