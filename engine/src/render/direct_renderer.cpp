@@ -80,7 +80,8 @@ Image renderDirect(const PreparedVolume& volume, const Lut& lut, const Camera& c
                         }
                         out[sources] += (1.0f - acc.a) * e[3] - attributed;
                     }
-                    acc.add(e, shade(settings.shading, s, ray.towardEye, weak));
+                    acc.add(e, shade(settings.shading, shadingSample(ray, k, s, weak),
+                                     ray.towardEye, weak));
                 }
                 acc.writeTo(image.pixel(x, y), settings.background);
             }

@@ -145,7 +145,8 @@ RayCache::RayCache(const PreparedVolume& volume, const Camera& camera,
                         domain.gradientToBin(std::sqrt(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]));
                     const auto cell = static_cast<std::uint16_t>(gb * domain.valueBins + vb);
                     if (support && !(*support)[cell]) continue;
-                    const ShadeTerms st = shade(settings.shading, s, ray.towardEye, weak);
+                    const ShadeTerms st = shade(settings.shading, shadingSample(ray, k, s, weak),
+                                                ray.towardEye, weak);
                     tc.samples.push_back(
                         {cell, quantize(st.diffuse, dMax), quantize(st.specular, sMax)});
                 }

@@ -15,6 +15,8 @@ RayGenerator::RayGenerator(const PreparedVolume::Impl& v, const Camera& camera,
                          std::to_string(settings.width) + "x" + std::to_string(settings.height));
     if (!(settings.samplesPerVoxel > 0.0) || settings.samplesPerVoxel > 64.0)
         throw InputError("samples per voxel must lie in (0, 64]");
+    validate(settings.clipping, v.volume, "clipping");
+    clipping_ = settings.clipping;
     frame_ = makeFrame(camera, v.centre, v.radius);
     origin_ = v.volume.origin;
     spacing_ = v.volume.spacing;
@@ -57,6 +59,13 @@ Ray RayGenerator::ray(int x, int y) const {
     Ray r;
     r.towardEye = {float(-d[0]), float(-d[1]), float(-d[2])};
     if (!(t1 > t0)) return r;
+    if (clipping_.active()) {
+        bool cut = false;
+        Vec3 normal{};
+        if (!clipInterval(clipping_, o, d, t0, t1, cut, &normal)) return r;
+        r.cap = cut && clipping_.cap;
+        r.capNormal = {float(normal[0]), float(normal[1]), float(normal[2])};
+    }
     // Samples on planes at multiples of the step from the eye/view plane: no ring artifacts
     // from rays starting at different depths.
     const double first = std::ceil(t0 / step_) * step_;

@@ -28,6 +28,10 @@ struct Ray {
     std::array<float, 3> step{};
     std::array<float, 3> towardEye{};  ///< unit, world space (the headlight direction)
     int count = 0;
+    /// Clipping with cap: the ray enters through a cut, and its first sample is shaded with
+    /// the cut's unit normal (world space) instead of the gradient.
+    bool cap = false;
+    std::array<float, 3> capNormal{};
 };
 
 /// Maps pixels to rays for one camera and image size.
@@ -42,6 +46,7 @@ class RayGenerator {
   private:
     CameraFrame frame_;
     Vec3 origin_, spacing_, boxMax_;
+    Clipping clipping_;
     double step_ = 1, pixel_ = 1;
     int width_ = 1, height_ = 1;
 };
@@ -91,6 +96,15 @@ inline ShadeTerms shade(const Shading& s, const std::array<float, 4>& sample,
     const float w = g >= weakGradient ? 1.0f : g / weakGradient;
     const float phong = s.ambient + s.diffuse * ndotl;
     return {w * phong + (1.0f - w) * flat, w * s.specular * std::pow(ndotl, s.specularPower)};
+}
+
+/// The sample to shade: as fetched, or for the first sample of a capped ray the value with
+/// the cut's normal as a gradient strong enough to shade fully.
+inline std::array<float, 4> shadingSample(const Ray& ray, int k, const std::array<float, 4>& s,
+                                          float weakGradient) {
+    if (!ray.cap || k != 0) return s;
+    const float g = weakGradient > 1.0f ? weakGradient : 1.0f;
+    return {s[0], ray.capNormal[0] * g, ray.capNormal[1] * g, ray.capNormal[2] * g};
 }
 
 /// A LUT made ready for compositing: opacity corrected to the step, colour premultiplied.

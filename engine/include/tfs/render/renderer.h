@@ -7,6 +7,7 @@
 #include "tfs/core/camera.h"
 #include "tfs/core/image.h"
 #include "tfs/core/volume.h"
+#include "tfs/render/clipping.h"
 #include "tfs/tf/lut.h"
 
 namespace tfs {
@@ -33,6 +34,9 @@ struct RenderSettings {
     int valueBins = 4096;            ///< classification grid along data values (at most
                                      ///< 65536 / gradientBins: 1024 for 2D TFs by default)
     int gradientBins = 64;           ///< along gradient magnitude (2D TFs), 2..256
+    /// Crop box and clip planes (world mm) and the cap option: part of the view, applied by
+    /// every path (direct, RayCache, visibility). Checked with validate(clipping, volume).
+    Clipping clipping;
 };
 
 /// A volume made ready for rendering: value and gradient interleaved per voxel (so one trilinear
@@ -61,7 +65,7 @@ class PreparedVolume {
 };
 
 /// The direct path: samples the volume along every ray. Throws InputError on a bad camera or
-/// image size (width/height < 1 or > 16384).
+/// image size (width/height < 1 or > 16384), or clipping that validate() rejects.
 Image render(const PreparedVolume& volume, const Lut& lut, const Camera& camera,
              const RenderSettings& settings);
 
