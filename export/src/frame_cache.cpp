@@ -21,7 +21,7 @@ std::string frameKey(const std::string& volumeKey, const TransferFunction& tf, c
       << ',' << r.background[0] << ',' << r.background[1] << ',' << r.background[2] << ','
       << r.shading.enabled << ',' << r.shading.ambient << ',' << r.shading.diffuse << ','
       << r.shading.specular << ',' << r.shading.specularPower << ',' << r.earlyTermination << ','
-      << r.valueBins << ',' << r.gradientBins << '\n';
+      << r.valueBins << ',' << r.gradientBins << clippingText(r.clipping) << '\n';
     return timeline::contentHash(k.str());
 }
 

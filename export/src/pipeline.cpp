@@ -186,16 +186,19 @@ FrameRenderer::FrameRenderer(const PreparedVolume& volume, std::string volumeKey
 
 FrameRenderer::~FrameRenderer() = default;
 
-Image FrameRenderer::render(const TransferFunction& tf, const Camera& camera) {
+Image FrameRenderer::render(const TransferFunction& tf, const Camera& camera,
+                            const Clipping& clipping) {
+    RenderSettings settings = settings_;
+    settings.clipping = clipping;
     std::string key;
     if (cache_.enabled()) {
-        key = frameKey(volumeKey_, tf, camera, settings_);
+        key = frameKey(volumeKey_, tf, camera, settings);
         if (auto hit = cache_.load(key, settings_.width, settings_.height)) {
             ++counters_->hits;
             return std::move(*hit);
         }
     }
-    Image image = tfs::render(volume_, tf, camera, settings_);
+    Image image = tfs::render(volume_, tf, camera, settings);
     ++counters_->rendered;
     if (cache_.enabled()) cache_.store(key, image);
     return image;
@@ -237,7 +240,13 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
 
     std::vector<std::string> labels;
     for (const timeline::Keyframe& k : animation.keyframes) labels.push_back(k.label);
-    const std::vector<Caption> captions = captionTrack(labels, sequence);
+    std::vector<Caption> captions = captionTrack(labels, sequence);
+    if (!animation.tracks.captions.empty())
+        for (std::size_t j = 0; j < captions.size(); ++j) {
+            const auto [text, opacity] =
+                timeline::captionAt(animation.tracks.captions, sequence.frames[j].time);
+            captions[j] = {text, opacity};
+        }
     std::vector<std::optional<text::Font>> fonts(static_cast<std::size_t>(workers));
     std::atomic<int> reused{0};
 
@@ -248,7 +257,7 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
             image = f.image;
             ++reused;
         } else {
-            image = renderer.render(f.tf, f.camera);
+            image = renderer.render(f.tf, f.camera, f.clipping);
         }
         if (settings.overlay.captions) {
             auto& font = fonts[static_cast<std::size_t>(w)];

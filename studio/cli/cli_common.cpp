@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -109,6 +110,45 @@ Rgb parseColor(const std::string& text) {
         if (c[q] < 0 || c[q] > 1) throw InputError("--background: components must lie in 0..1");
     }
     return c;
+}
+
+static std::vector<double> numbers(const std::string& text, std::size_t count,
+                                   const std::string& flag, const std::string& form) {
+    const auto parts = split(text, ',');
+    if (parts.size() != count)
+        throw InputError(flag + ": '" + text + "' must be " + form + " (" + std::to_string(count) +
+                         " numbers)");
+    std::vector<double> v;
+    for (const auto& p : parts) {
+        const double x = toNumber(p, flag);
+        if (!std::isfinite(x))
+            throw InputError(flag + ": '" + text + "' holds a non-finite number");
+        v.push_back(x);
+    }
+    return v;
+}
+
+Clipping parseClipping(const std::string& crop, const std::vector<std::string>& clips, bool cap) {
+    std::optional<std::array<double, 6>> box;
+    if (!crop.empty()) {
+        const auto v = numbers(crop, 6, "--crop", "x0,x1,y0,y1,z0,z1 in mm");
+        box = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
+        flagged("--crop", [&] { (void)makeClipping(box, {}, cap, ""); });
+    }
+    if (clips.size() > std::size_t(kMaxClipPlanes))
+        throw InputError("--clip: at most " + std::to_string(kMaxClipPlanes) + " planes, got " +
+                         std::to_string(clips.size()));
+    std::vector<std::array<double, 4>> planes;
+    for (const auto& c : clips) {
+        const auto v = numbers(c, 4, "--clip", "nx,ny,nz,d");
+        planes.push_back({v[0], v[1], v[2], v[3]});
+        flagged("--clip '" + c + "'", [&] { (void)makePlane({v[0], v[1], v[2]}, v[3], ""); });
+    }
+    return makeClipping(box, planes, cap, "--clip");
+}
+
+void validateClipping(const Clipping& clipping, const Volume& volume) {
+    validate(clipping, volume, "--crop");
 }
 
 }  // namespace tfs::cli

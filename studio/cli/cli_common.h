@@ -33,6 +33,14 @@ std::pair<int, int> parseSize(const std::string& text);
 /// Parses "r,g,b" in 0..1 or "#rrggbb". Throws InputError.
 Rgb parseColor(const std::string& text);
 
+/// Clipping from --crop "x0,x1,y0,y1,z0,z1" (empty = none), each --clip "nx,ny,nz,d" and
+/// --cap. Throws InputError naming the flag (malformed numbers, NaN, a zero normal, an
+/// inverted box, more than 6 planes); the volume is checked by validateClipping.
+Clipping parseClipping(const std::string& crop, const std::vector<std::string>& clips, bool cap);
+/// Checks the clipping against the loaded volume (a crop box outside it). Throws InputError
+/// naming --crop.
+void validateClipping(const Clipping& clipping, const Volume& volume);
+
 /// Runs `check`; an InputError it throws is re-thrown prefixed with the flag it came from.
 template <class F>
 void flagged(const std::string& flag, F&& check) {

@@ -1,4 +1,5 @@
-// `tfstudio-cli render VOLUME --tf TF.json [camera] [--size 256|WxH] -o OUT.png`.
+// `tfstudio-cli render VOLUME --tf TF.json [camera] [--size 256|WxH] [--crop ...] [--clip ...]
+// [--cap] -o OUT.png`.
 #include <chrono>
 #include <cstdio>
 
@@ -12,8 +13,9 @@ namespace tfs::cli {
 namespace {
 
 struct RenderArgs {
-    std::string volume, tf, output, size = "512", background = "0,0,0";
-    bool cached = false, noShading = false;
+    std::string volume, tf, output, size = "512", background = "0,0,0", crop;
+    std::vector<std::string> clips;
+    bool cached = false, noShading = false, cap = false;
     double samples = 2.0;
     int threads = 0;
     RawOptions raw;
@@ -29,11 +31,13 @@ void run(const RenderArgs& a) {
     settings.threads = a.threads;
     settings.background = parseColor(a.background);
     settings.shading.enabled = !a.noShading;
+    settings.clipping = parseClipping(a.crop, a.clips, a.cap);
     const Camera camera = a.camera.get();
     // Read everything and check the output folder before the (long) render.
     const TransferFunction tf = loadTransferFunction(a.tf);
     checkWritable(a.output);
     const Volume volume = loadVolume(a.volume, a.raw.layout());
+    validateClipping(settings.clipping, volume);
     const auto start = std::chrono::steady_clock::now();
     const PreparedVolume prepared(volume);
     Image image;
@@ -64,6 +68,11 @@ void addRenderCommand(CLI::App& app) {
     sub->add_flag("--cached", args->cached,
                   "Use the cached fast path (same image within tolerance)");
     sub->add_flag("--no-shading", args->noShading, "Turn gradient shading off");
+    sub->add_option("--crop", args->crop, "Crop box x0,x1,y0,y1,z0,z1 (world mm)");
+    sub->add_option("--clip", args->clips,
+                    "Clip plane nx,ny,nz,d keeping n.x >= d (world mm); repeat for up to 6")
+        ->allow_extra_args(false);
+    sub->add_flag("--cap", args->cap, "Shade the cut surfaces with the cut's normal");
     args->camera.add(*sub);
     args->raw.add(*sub);
     sub->callback([args] { run(*args); });

@@ -165,5 +165,55 @@ TEST_F(RenderTest, BadSizeAndBackground) {
     }
 }
 
+TEST_F(RenderTest, ClipPlaneKeepsTheHalfItFaces) {
+    // The phantom spans 0..34.5 mm in x; the plane x >= 17.25 (its middle) keeps the image's
+    // right half as it was and leaves the left half background.
+    const std::string common = "render " + quote(sphere()) + " --tf " +
+                               quote(tf("a.json", kInteriorTf)) + " --size 64 -o ";
+    ASSERT_EQ(run(common + quote(dir_ / "full.png")).exitCode, 0);
+    const RunResult r = run(common + quote(dir_ / "cut.png") + " --clip 1,0,0,17.25 --cap");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Image full = readPng(dir_ / "full.png"), cut = readPng(dir_ / "cut.png");
+    std::size_t leftLit = 0, rightDiff = 0, rightLit = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const auto* c = cut.pixel(x, y);
+            const bool lit = c[0] || c[1] || c[2];
+            if (x < 32) {
+                leftLit += lit;
+            } else {
+                rightLit += lit;
+                rightDiff += c[0] != full.pixel(x, y)[0];
+            }
+        }
+    EXPECT_EQ(0u, leftLit);
+    EXPECT_EQ(0u, rightDiff);
+    EXPECT_GT(rightLit, 20u);
+    // A crop box keeping the same half gives the same image (a box face cut, the same cap).
+    const RunResult b =
+        run(common + quote(dir_ / "box.png") + " --crop 17.25,40,-1,30,-1,50 --cap --cached");
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_LE(compareImages(cut, readPng(dir_ / "box.png")).maxAbs, 12);
+}
+
+TEST_F(RenderTest, BadClippingIsOneLineExitTwoNothingWritten) {
+    const auto out = dir_ / "out.png";
+    const std::string common = "render " + quote(sphere()) + " --tf " +
+                               quote(tf("a.json", kInteriorTf)) + " --size 32 -o " + quote(out) +
+                               " ";
+    for (const char* clip : {"0,0,0,1", "1,0,nan,1", "1,0,0", "a,b,c,d", "1,0,0,inf"}) {
+        SCOPED_TRACE(clip);
+        expectBadInput(run(common + "--clip " + quote(std::string(clip))), "--clip", out);
+    }
+    // Inverted, malformed, and outside the volume's 0..34.5 x 0..23 x 0..46 mm.
+    for (const char* crop : {"10,5,0,20,0,40", "1,2,3", "40,50,0,20,0,40", "0,30,0,nan,0,40"}) {
+        SCOPED_TRACE(crop);
+        expectBadInput(run(common + "--crop " + quote(std::string(crop))), "--crop", out);
+    }
+    std::string seven;
+    for (int i = 0; i < 7; ++i) seven += " --clip 0,0,1," + std::to_string(i);
+    expectBadInput(run(common + seven), "--clip", out);
+}
+
 }  // namespace
 }  // namespace tfs::test

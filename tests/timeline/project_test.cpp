@@ -114,7 +114,7 @@ TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
     };
     for (const char* fps : {"1e9", "1e-300", "0"})
         EXPECT_NE(error(withFps(fps)).find("fps: must lie in [1, 240]"), std::string::npos) << fps;
-    EXPECT_NE(error(text("", "10", "2")).find("made by a newer tfstudio"), std::string::npos);
+    EXPECT_NE(error(text("", "10", "3")).find("made by a newer tfstudio"), std::string::npos);
     std::filesystem::remove(dir / "tf" / "b.json");
     const std::string missing = error(text());
     EXPECT_NE(missing.find("p.json: keyframes[1].tf"), std::string::npos) << missing;

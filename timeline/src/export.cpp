@@ -24,7 +24,7 @@ std::vector<double> frameDurations(const Animation& a, const Sequence& seq) {
     for (std::size_t j = 0; j < seq.frames.size(); ++j) {
         double d = 1.0 / a.fps;
         if (seq.frames[j].keyframe) {
-            if (key < a.keyframes.size()) d += a.keyframes[key].hold;
+            if (key < a.keyframes.size() && !seq.holdsExpanded) d += a.keyframes[key].hold;
             if (a.fisheye && static_cast<std::size_t>(a.fisheye->focus) == key)
                 focusPosition = static_cast<double>(j);
             ++key;
@@ -171,6 +171,9 @@ LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choice
     (void)runOptions(choices, {});  // flags first: a typo must not cost a volume load
     Animation animation = loadProject(project);
     const Volume loaded = loadVolume(animation.volume);
+    for (std::size_t k = 0; k < animation.tracks.clipping.size(); ++k)
+        validate(animation.tracks.clipping[k].clipping, loaded,
+                 project.string() + ": tracks.clipping[" + std::to_string(k) + "].clipping");
     LoadedRun run{std::move(animation), PreparedVolume(loaded),
                   runOptions(choices, volumeKey(loaded))};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);

@@ -7,6 +7,7 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/edit/clipping_json.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs::timeline {
@@ -104,6 +105,20 @@ void validate(const Animation& a, const std::string& what) {
                                       " out of range 0.." + std::to_string(n - 1));
         if (!(a.fisheye->distortion >= 0)) fail("fisheye.distortion", "must be >= 0");
     }
+    validate(a.tracks, animationEnd(a), what);
+}
+
+std::vector<double> keyTimes(const Animation& a) {
+    std::vector<double> t{0.0};
+    for (std::size_t k = 0; k + 1 < a.keyframes.size() && k < a.segments.size(); ++k)
+        t.push_back(t.back() + a.keyframes[k].hold + a.segments[k].frames / a.fps);
+    return t;
+}
+
+double animationEnd(const Animation& a) {
+    if (a.keyframes.empty()) return 0.0;
+    const std::vector<double> t = keyTimes(a);
+    return t.back() + a.keyframes[t.size() - 1].hold;
 }
 
 namespace {
@@ -171,6 +186,166 @@ Keyframe parseKeyframe(const json& j, const std::filesystem::path& folder, const
     return kf;
 }
 
+// Version 1: keyframes and the segments between them with frame counts (migrated on reading:
+// the key times follow from frames, fps and holds, see keyTimes).
+void parseV1Keyframes(const json& j, const std::filesystem::path& folder, const std::string& what,
+                      Animation& a) {
+    if (!j.contains("keyframes") || !j["keyframes"].is_array())
+        throw InputError(what, "keyframes: an array is required");
+    for (std::size_t k = 0; k < j["keyframes"].size(); ++k)
+        a.keyframes.push_back(
+            parseKeyframe(j["keyframes"][k], folder, what, "keyframes[" + std::to_string(k) + "]"));
+    const json segments = j.value("segments", json::array());
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+        const std::string field = "segments[" + std::to_string(s) + "]";
+        Segment seg;
+        seg.method = parseMethod(segments[s].value("method", std::string("similarity")),
+                                 what + ": " + field + ".method");
+        if (segments[s].contains("frames")) {
+            const json& f = segments[s]["frames"];
+            if (!f.is_number_integer() ||
+                std::fabs(f.get<double>()) > double(kMaxSegmentFrames) * 10)
+                throw InputError(what, field + ".frames: must be a whole number in [1, " +
+                                           std::to_string(kMaxSegmentFrames) + "]");
+            seg.frames = f.get<int>();
+        }
+        seg.easing = parseEasing(segments[s].value("easing", std::string("linear")),
+                                 what + ": " + field + ".easing");
+        a.segments.push_back(seg);
+    }
+}
+
+double keyTime(const json& j, const std::string& what, const std::string& field) {
+    if (!j.is_object() || !j.contains("time") || !j["time"].is_number())
+        throw InputError(what, field + ".time: a number of seconds is required");
+    const double t = j["time"].get<double>();
+    if (!std::isfinite(t)) throw InputError(what, field + ".time: must be finite");
+    return t;
+}
+
+Easing keyEasing(const json& j, const std::string& what, const std::string& field) {
+    return parseEasing(j.value("easing", std::string("linear")), what + ": " + field + ".easing");
+}
+
+// Version 2's TF track: keys at times become keyframes and the segments between them.
+void parseTfTrack(const json& keys, const std::filesystem::path& folder, const std::string& what,
+                  Animation& a) {
+    if (!keys.is_array()) throw InputError(what, "tracks.tf: an array of keys is required");
+    std::vector<double> times;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::string field = "tracks.tf[" + std::to_string(k) + "]";
+        times.push_back(keyTime(keys[k], what, field));
+        a.keyframes.push_back(parseKeyframe(keys[k], folder, what, field));
+        if (k == 0 && times[0] != 0.0)
+            throw InputError(what, field + ".time: the TF track starts at 0 s");
+        if (k > 0 && times[k] == times[k - 1])
+            throw InputError(what, field + ".time: two keys at one time on one track");
+        if (k > 0 && times[k] < times[k - 1])
+            throw InputError(what, field + ".time: keys must be in time order");
+        if (k + 1 < keys.size()) {
+            Segment seg;
+            seg.method = parseMethod(keys[k].value("method", std::string("similarity")),
+                                     what + ": " + field + ".method");
+            seg.easing = keyEasing(keys[k], what, field);
+            a.segments.push_back(seg);
+        }
+    }
+    for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+        // The segment's steps: the time to the next key, less this key's hold, in frames.
+        const double frames = (times[k + 1] - times[k] - a.keyframes[k].hold) * a.fps;
+        const std::string field = "tracks.tf[" + std::to_string(k + 1) + "].time";
+        if (!(frames >= 0.5))
+            throw InputError(what, field +
+                                       ": less than one frame after the previous key and "
+                                       "its hold");
+        if (frames > kMaxSegmentFrames + 0.5)
+            throw InputError(what, field + ": more than " + std::to_string(kMaxSegmentFrames) +
+                                       " frames after the previous key");
+        a.segments[k].frames = static_cast<int>(std::lround(frames));
+    }
+}
+
+Turntable parseTurntable(const json& tt, const std::string& what, const std::string& field) {
+    if (!tt.is_object() || !tt.contains("axis") || !tt["axis"].is_array() || tt["axis"].size() != 3)
+        throw InputError(what, field + ": needs \"axis\": [x, y, z]");
+    Turntable turn;
+    for (int q = 0; q < 3; ++q) {
+        if (!tt["axis"][q].is_number()) throw InputError(what, field + ".axis: must be numbers");
+        turn.axis[q] = tt["axis"][q].get<double>();
+    }
+    const double len = std::sqrt(turn.axis[0] * turn.axis[0] + turn.axis[1] * turn.axis[1] +
+                                 turn.axis[2] * turn.axis[2]);
+    if (!std::isfinite(len) || !(len > 1e-12))
+        throw InputError(what, field + ".axis: must be a non-zero vector");
+    for (double& c : turn.axis) c /= len;
+    turn.degrees = tt.value("degrees", 360.0);
+    if (!std::isfinite(turn.degrees)) throw InputError(what, field + ".degrees: must be finite");
+    return turn;
+}
+
+const json& trackArray(const json& t, const std::string& name, const std::string& what) {
+    const json& keys = t[name];
+    if (!keys.is_array())
+        throw InputError(what, "tracks." + name + ": an array of keys is required");
+    return keys;
+}
+
+void parseTracks(const json& t, const std::string& what, Animation& a) {
+    for (const auto& [k, v] : t.items())
+        if (k != "tf" && k != "camera" && k != "clipping" && k != "captions")
+            throw InputError(what, "tracks: unknown track '" + k +
+                                       "' (expected tf, camera, clipping, captions)");
+    if (t.contains("camera")) {
+        const json& keys = trackArray(t, "camera", what);
+        for (std::size_t k = 0; k < keys.size(); ++k) {
+            const std::string field = "tracks.camera[" + std::to_string(k) + "]";
+            CameraKey key;
+            key.time = keyTime(keys[k], what, field);
+            key.easing = keyEasing(keys[k], what, field);
+            // A key without a camera continues the previous one: turned by its turntable, or
+            // as it was.
+            if (keys[k].contains("camera")) {
+                key.camera = parseCamera(keys[k]["camera"], what, field + ".camera");
+            } else if (k == 0) {
+                key.camera = a.camera;
+            } else {
+                const CameraKey& prev = a.tracks.camera.back();
+                key.camera = prev.turntable ? rotateCamera(prev.camera, prev.turntable->axis,
+                                                           prev.turntable->degrees)
+                                            : prev.camera;
+            }
+            if (keys[k].contains("turntable"))
+                key.turntable = parseTurntable(keys[k]["turntable"], what, field + ".turntable");
+            a.tracks.camera.push_back(key);
+        }
+    }
+    if (t.contains("clipping")) {
+        const json& keys = trackArray(t, "clipping", what);
+        for (std::size_t k = 0; k < keys.size(); ++k) {
+            const std::string field = "tracks.clipping[" + std::to_string(k) + "]";
+            ClippingKey key;
+            key.time = keyTime(keys[k], what, field);
+            key.easing = keyEasing(keys[k], what, field);
+            key.clipping = parseClipping(keys[k].value("clipping", json::object()).dump(),
+                                         what + ": " + field + ".clipping");
+            a.tracks.clipping.push_back(key);
+        }
+    }
+    if (t.contains("captions")) {
+        const json& keys = trackArray(t, "captions", what);
+        for (std::size_t k = 0; k < keys.size(); ++k) {
+            const std::string field = "tracks.captions[" + std::to_string(k) + "]";
+            CaptionKey key;
+            key.time = keyTime(keys[k], what, field);
+            key.duration = keys[k].value("duration", 2.0);
+            key.text = keys[k].value("text", std::string());
+            a.tracks.captions.push_back(key);
+        }
+    }
+}
+
+json clippingJson(const Clipping& c) { return json::parse(serializeClipping(c)); }
+
 }  // namespace
 
 Animation parseProject(const std::string& text, const std::filesystem::path& folder,
@@ -204,28 +379,17 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
                 throw InputError(what, "size: expected N or [width, height]");
         }
         a.fps = j.value("fps", 30.0);
-        if (!j.contains("keyframes") || !j["keyframes"].is_array())
-            throw InputError(what, "keyframes: an array is required");
-        for (std::size_t k = 0; k < j["keyframes"].size(); ++k)
-            a.keyframes.push_back(parseKeyframe(j["keyframes"][k], folder, what,
-                                                "keyframes[" + std::to_string(k) + "]"));
-        const json segments = j.value("segments", json::array());
-        for (std::size_t s = 0; s < segments.size(); ++s) {
-            const std::string field = "segments[" + std::to_string(s) + "]";
-            Segment seg;
-            seg.method = parseMethod(segments[s].value("method", std::string("similarity")),
-                                     what + ": " + field + ".method");
-            if (segments[s].contains("frames")) {
-                const json& f = segments[s]["frames"];
-                if (!f.is_number_integer() ||
-                    std::fabs(f.get<double>()) > double(kMaxSegmentFrames) * 10)
-                    throw InputError(what, field + ".frames: must be a whole number in [1, " +
-                                               std::to_string(kMaxSegmentFrames) + "]");
-                seg.frames = f.get<int>();
-            }
-            seg.easing = parseEasing(segments[s].value("easing", std::string("linear")),
-                                     what + ": " + field + ".easing");
-            a.segments.push_back(seg);
+        if (!(a.fps >= 1 && a.fps <= 240))
+            throw InputError(what, "fps: must lie in [1, 240], got " + std::to_string(a.fps));
+        if (version >= 2) {
+            if (!j.contains("tracks") || !j["tracks"].is_object() || !j["tracks"].contains("tf"))
+                throw InputError(what, "tracks.tf: version 2 needs a TF track");
+            if (j.contains("keyframes") || j.contains("segments"))
+                throw InputError(what, "keyframes: version 2 keeps them in tracks.tf");
+            parseTfTrack(j["tracks"]["tf"], folder, what, a);
+            parseTracks(j["tracks"], what, a);
+        } else {
+            parseV1Keyframes(j, folder, what, a);
         }
         for (const json& m : j.value("lod", json::array())) {
             LodMerge lod;
@@ -257,20 +421,50 @@ std::string serializeProject(const Animation& a, const std::filesystem::path& fo
            {"camera", cameraJson(a.camera)},
            {"size", json::array({a.width, a.height})},
            {"fps", a.fps}};
-    json keyframes = json::array();
-    for (const auto& kf : a.keyframes) {
-        json k{{"hold", kf.hold}, {"role", toString(kf.role)}, {"label", kf.label}};
-        k["tf"] = kf.tfPath.empty() ? json::parse(serializeTransferFunction(kf.tf))
-                                    : json(relativeTo(kf.tfPath, folder));
-        if (kf.camera) k["camera"] = cameraJson(*kf.camera);
-        keyframes.push_back(k);
+    const std::vector<double> times = keyTimes(a);
+    json tf = json::array();
+    for (std::size_t k = 0; k < a.keyframes.size(); ++k) {
+        const Keyframe& kf = a.keyframes[k];
+        json key{{"time", k < times.size() ? times[k] : 0.0},
+                 {"hold", kf.hold},
+                 {"role", toString(kf.role)},
+                 {"label", kf.label}};
+        key["tf"] = kf.tfPath.empty() ? json::parse(serializeTransferFunction(kf.tf))
+                                      : json(relativeTo(kf.tfPath, folder));
+        if (kf.camera) key["camera"] = cameraJson(*kf.camera);
+        if (k < a.segments.size()) {
+            key["method"] = toString(a.segments[k].method);
+            key["easing"] = toString(a.segments[k].easing);
+        }
+        tf.push_back(key);
     }
-    j["keyframes"] = keyframes;
-    json segments = json::array();
-    for (const auto& s : a.segments)
-        segments.push_back(
-            {{"method", toString(s.method)}, {"frames", s.frames}, {"easing", toString(s.easing)}});
-    j["segments"] = segments;
+    json tracks{{"tf", tf}};
+    if (!a.tracks.camera.empty()) {
+        json keys = json::array();
+        for (const CameraKey& c : a.tracks.camera) {
+            json key{
+                {"time", c.time}, {"camera", cameraJson(c.camera)}, {"easing", toString(c.easing)}};
+            if (c.turntable)
+                key["turntable"] = {{"axis", c.turntable->axis}, {"degrees", c.turntable->degrees}};
+            keys.push_back(key);
+        }
+        tracks["camera"] = keys;
+    }
+    if (!a.tracks.clipping.empty()) {
+        json keys = json::array();
+        for (const ClippingKey& c : a.tracks.clipping)
+            keys.push_back({{"time", c.time},
+                            {"clipping", clippingJson(c.clipping)},
+                            {"easing", toString(c.easing)}});
+        tracks["clipping"] = keys;
+    }
+    if (!a.tracks.captions.empty()) {
+        json keys = json::array();
+        for (const CaptionKey& c : a.tracks.captions)
+            keys.push_back({{"time", c.time}, {"duration", c.duration}, {"text", c.text}});
+        tracks["captions"] = keys;
+    }
+    j["tracks"] = tracks;
     json lod = json::array();
     for (const auto& m : a.lod) lod.push_back({{"merge", m.merge}, {"votes", m.votes}});
     if (!lod.empty()) j["lod"] = lod;

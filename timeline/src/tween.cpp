@@ -60,7 +60,8 @@ std::string cacheKeyText(const Keyframe& p1, const Keyframe& p2, const Segment& 
       << cameraText(p1.camera.value_or(camera)) << ';' << cameraText(p2.camera.value_or(camera))
       << ';' << cameraText(camera) << '\n'
       << r.width << 'x' << r.height << ',' << r.samplesPerVoxel << ',' << r.opacityUnitDistance
-      << ',' << r.valueBins << ',' << r.gradientBins << ',' << r.shading.enabled << '\n'
+      << ',' << r.valueBins << ',' << r.gradientBins << ',' << r.shading.enabled
+      << clippingText(r.clipping) << '\n'
       << seg.frames << ',' << static_cast<int>(seg.easing) << '\n'
       << o.metric << ',' << o.mapTargets << ',' << o.warmStart << ',' << o.coherenceWeight << ','
       << o.monotoneTolerance << '\n'
@@ -307,6 +308,7 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
         if (seg.method == TweenMethod::Similarity && options.tween.mapTargets)
             seq.frames.back().target1 = seq.segments.back().floor1;
     }
+    applyTracks(volume, animation, seq);
     return seq;
 }
 

@@ -8,6 +8,7 @@
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/edit/clipping_json.h"
 #include "tfs/edit/energy.h"
 #include "tfs/optimize/optimizer.h"
 #include "tfs/similarity/metric.h"
@@ -201,7 +202,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
     const SpecReader r(baseDir, what);
     r.allowOnly(j, "",
                 {"volume", "camera", "size", "tf_kind", "operations", "ga", "metric", "threshold",
-                 "background", "linear_steps", "samples_per_voxel"});
+                 "background", "linear_steps", "samples_per_voxel", "clipping"});
     EditSpec spec;
     try {
         spec.volume = r.file(j, "volume", "");
@@ -227,6 +228,9 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
             req.render.width = req.render.height = *size;
         }
         req.render.samplesPerVoxel = r.number(j, "samples_per_voxel", "", 2.0);
+        // Clipping is part of the view: sources, candidates and targets all render clipped.
+        if (j.contains("clipping"))
+            req.render.clipping = parseClipping(j["clipping"].dump(), what + ": clipping");
         if (j.contains("metric")) req.metric = j["metric"].get<std::string>();
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
         req.linearSteps = r.integer(j, "linear_steps", "", 0, 0, 101);

@@ -10,6 +10,12 @@
 namespace tfs {
 namespace {
 
+std::string mm(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+
 bool finite3(const std::array<double, 3>& v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -92,8 +98,7 @@ void validate(const Clipping& c, const Volume& volume, const std::string& what) 
         const double vlo = volume.origin[q], vhi = volume.origin[q] + e[q];
         if (hi <= vlo || lo >= vhi)
             throw InputError(what, std::string("crop box lies outside the volume along ") +
-                                       axis[q] + " (volume " + std::to_string(vlo) + " .. " +
-                                       std::to_string(vhi) + " mm)");
+                                       axis[q] + " (volume " + mm(vlo) + " .. " + mm(vhi) + " mm)");
     }
 }
 

@@ -67,7 +67,7 @@ class FrameRenderer {
 
     /// The cached image, else a render (then stored). Throws InputError from the renderer or an
     /// unwritable cache folder.
-    Image render(const TransferFunction& tf, const Camera& camera);
+    Image render(const TransferFunction& tf, const Camera& camera, const Clipping& clipping = {});
     [[nodiscard]] const RenderSettings& settings() const { return settings_; }
     [[nodiscard]] int rendered() const;
     [[nodiscard]] int cacheHits() const;
@@ -102,7 +102,8 @@ struct ExportStats {
 
 /// Writes the sequence as a video at `out`, frame j shown for durations[j] seconds. Frames whose
 /// tween image already has the export size are used as they are; the others are rendered from
-/// their TF and camera. Captions take the keyframes' labels. Throws as encodeFrames, and
+/// their TF, camera and clipping. Captions come from the animation's caption track, else the
+/// keyframes' labels. Throws as encodeFrames, and
 /// InputError for an export size below 1 pixel.
 ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation& animation,
                         const timeline::Sequence& sequence, const std::vector<double>& durations,

@@ -13,8 +13,9 @@
 
 namespace tfs::timeline {
 
-/// Per-frame display durations (seconds): 1 / fps per frame plus each keyframe's hold, then the
-/// animation's fisheye warp (total kept) when it has one.
+/// Per-frame display durations (seconds): 1 / fps per frame plus each keyframe's hold (unless
+/// the sequence's holds became frames), then the animation's fisheye warp (total kept) when it
+/// has one.
 std::vector<double> frameDurations(const Animation& animation, const Sequence& sequence);
 
 struct ExportSummary {
@@ -51,7 +52,8 @@ std::string volumeKey(const Volume& volume);
 
 /// What `tween` and `compare` start from: the project with its LOD merges applied, its volume
 /// made ready for rendering, and the run's options. The flags are checked before the volume is
-/// read. Throws InputError (bad flags, project, volume or TF files).
+/// read. Throws InputError (bad flags, project, volume or TF files, a clipping key's crop box
+/// outside the volume).
 struct LoadedRun {
     Animation animation;
     PreparedVolume volume;

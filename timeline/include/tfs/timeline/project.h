@@ -9,11 +9,14 @@
 
 #include "tfs/core/camera.h"
 #include "tfs/tf/transfer_function.h"
+#include "tfs/timeline/tracks.h"
 
 namespace tfs::timeline {
 
-/// The project format version this build writes; newer files are refused.
-inline constexpr int kProjectVersion = 1;
+/// The project format version this build writes; newer files are refused. Version 1 (keyframes
+/// + segments with frame counts) is read and migrated: version 2 keeps the TF track's keys at
+/// times in seconds and adds the camera, clipping and caption tracks (docs/formats.md).
+inline constexpr int kProjectVersion = 2;
 
 enum class Role { Context, Focus };
 /// Linear TF interpolation, optimal transport of the opacity mass (transport.h, file name "ot"),
@@ -69,11 +72,22 @@ struct Animation {
     std::vector<Segment> segments;  ///< keyframes.size() - 1 of them
     std::vector<LodMerge> lod;
     std::optional<Fisheye> fisheye;
+    Tracks tracks;  ///< camera, clipping and captions beside the TF track (tracks.h)
 };
 
+/// The TF track's key times (seconds): keyframe 0 at 0, then each previous key's time plus its
+/// hold plus its segment's frames / fps (the frame at a key shows for 1 / fps plus the hold).
+std::vector<double> keyTimes(const Animation& animation);
+/// Where the animation ends: the last key's time plus its hold (keys of the other tracks lie
+/// in [0, end]).
+double animationEnd(const Animation& animation);
+
 /// Checks the structure: >= 2 keyframes, one segment per pair, frames in [1, kMaxSegmentFrames],
-/// fps in [1, 240], holds in [0, 3600] s, positive size, lod runs of successive in-range indices with one vote each in [0, 1] and no
-/// overlap, fisheye focus in range and distortion >= 0. Throws InputError "<what>: <field>: ...".
+/// fps in [1, 240], holds in [0, 3600] s, positive size, lod runs of successive in-range indices
+/// with one vote each in [0, 1] and no overlap, fisheye focus in range and distortion >= 0, and the
+/// tracks (tracks.h validate: key times inside the animation, no two keys at one time). Throws
+/// InputError
+/// "<what>: <field>: ...".
 void validate(const Animation& animation, const std::string& what);
 
 /// Reads a project. Relative paths (volume, TF files) are resolved against the project's folder;
@@ -84,7 +98,7 @@ Animation loadProject(const std::filesystem::path& path);
 /// Parses project JSON text; `folder` resolves relative paths. Throws as loadProject.
 Animation parseProject(const std::string& json, const std::filesystem::path& folder,
                        const std::string& what);
-/// Serialises; paths are written relative to `folder` (TFs without a path inline).
+/// Serialises as version 2; paths are written relative to `folder` (TFs without a path inline).
 std::string serializeProject(const Animation& animation, const std::filesystem::path& folder);
 /// Validates, then writes atomically. Throws InputError (invalid, or not writable).
 void saveProject(const std::filesystem::path& path, const Animation& animation);

@@ -51,7 +51,9 @@ struct Frame {
     /// What the frame aimed at: S to the segment's first / second keyframe (linear tweens: the
     /// ideal ramps 1 - alpha and alpha).
     double target1 = 1, target2 = 0;
-    std::string note;  ///< similarity: "solved", "re-solved" or "held" (monotonicity fix)
+    std::string note;   ///< similarity: "solved", "re-solved" or "held" (monotonicity fix)
+    double time = 0;    ///< seconds on the animation's time axis (applyTracks)
+    Clipping clipping;  ///< from the clipping track (the image is rendered with it)
 };
 
 struct SegmentTween {
@@ -87,9 +89,19 @@ struct SequenceOptions {
 struct Sequence {
     std::vector<Frame> frames;  ///< keyframe 0, then each segment's in-betweens and keyframe
     std::vector<SegmentTween> segments;
+    /// Holds became frames of 1 / fps (applyTracks, when a camera or clipping track moves
+    /// during them): frameDurations then adds no hold.
+    bool holdsExpanded = false;
 };
 
-/// Tweens every segment of the animation (LOD merges are not applied here: see lod.h).
+/// Sets every frame's time and, when the animation has a camera or clipping track, its camera
+/// and clipping from the tracks at that time, re-rendering the frames that changed; each hold
+/// then becomes frames of 1 / fps (copies of the keyframe, note "hold") so the view keeps
+/// moving through it. Throws InputError from the renderer (e.g. a crop box outside the volume).
+void applyTracks(const PreparedVolume& volume, const Animation& animation, Sequence& sequence);
+
+/// Tweens every segment of the animation (LOD merges are not applied here: see lod.h), then
+/// applies its tracks (applyTracks). The TF track is tweened under its own cameras, unclipped.
 Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation,
                         const SequenceOptions& options);
 
