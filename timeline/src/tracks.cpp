@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "tfs/core/error.h"
 #include "tfs/timeline/interpolate.h"
@@ -34,6 +35,12 @@ Vec unitAxis(const Vec& axis) {
     if (!std::isfinite(len) || !(len > 1e-12))
         throw InputError("turntable axis must be a non-zero vector of finite numbers");
     return {axis[0] / len, axis[1] / len, axis[2] / len};
+}
+
+std::string seconds(double t) {
+    std::ostringstream o;
+    o << t;
+    return o.str();
 }
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -141,9 +148,9 @@ void validate(const Tracks& tracks, double end, const std::string& what) {
             const std::string field = "tracks." + track + "[" + std::to_string(i) + "].time";
             const double t = keys[i].time;
             if (!std::isfinite(t) || t < 0 || t > end + 1e-9)
-                throw InputError(what, field + ": " + std::to_string(t) +
-                                           " s lies outside the animation (0 .. " +
-                                           std::to_string(end) + " s)");
+                throw InputError(what, field + ": " + seconds(t) +
+                                           " s lies outside the animation (0 .. " + seconds(end) +
+                                           " s)");
             if (i > 0 && !(t > keys[i - 1].time))
                 throw InputError(what,
                                  field + ": " +
