@@ -20,6 +20,16 @@ target_link_libraries(tfs-bench-render PRIVATE tfs_io tfs_render tfs_tf tfs_core
 vtk_module_autoinit(TARGETS tfs-bench-render MODULES
     VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 
+# The reference mapper as a library too, for the test that checks the crop box against VTK's
+# cropping region (tests/vtk/, run under xvfb-run).
+add_library(tfs_vtk_reference STATIC vtk_reference.cpp)
+target_include_directories(tfs_vtk_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tfs_vtk_reference PUBLIC tfs_render tfs_tf tfs_core PRIVATE
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS tfs_vtk_reference MODULES
+    VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+
 # Video encoding throughput against the ffmpeg command line (docs/benchmarks.md, Encoding).
 add_executable(tfs-bench-encode encode_bench.cpp)
 target_link_libraries(tfs-bench-encode PRIVATE tfs_export tfs_io tfs_render tfs_tf tfs_core

@@ -6,6 +6,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
@@ -87,6 +88,19 @@ VtkReference::VtkReference(const Volume& volume, const Camera& camera,
     m.mapper->SetSampleDistance(minSpacing / settings.samplesPerVoxel);
     m.mapper->SetImageSampleDistance(1.0);
     if (settings.threads > 0) m.mapper->SetNumberOfThreads(settings.threads);
+    // Clipping as VTK has it: the cropping region (sub-volume) and clipping planes, whose
+    // normals point into the kept half as ours do.
+    if (settings.clipping.box) {
+        m.mapper->CroppingOn();
+        m.mapper->SetCroppingRegionPlanes(settings.clipping.box->bounds.data());
+        m.mapper->SetCroppingRegionFlagsToSubVolume();
+    }
+    for (const ClipPlane& p : settings.clipping.planes) {
+        vtkNew<vtkPlane> plane;
+        plane->SetNormal(p.normal.data());
+        plane->SetOrigin(p.normal[0] * p.d, p.normal[1] * p.d, p.normal[2] * p.d);
+        m.mapper->AddClippingPlane(plane);
+    }
     m.actor->SetMapper(m.mapper);
     m.actor->SetProperty(m.property);
 

@@ -14,7 +14,8 @@ namespace tfs::bench {
 class VtkReference {
   public:
     /// Same view (camera frame from tfs::makeFrame), image size, sample distance, opacity unit
-    /// distance and Phong terms as `settings`. Throws Error when there is no X display (this
+    /// distance, Phong terms and clipping (crop box as VTK's cropping region, planes as its
+    /// clipping planes) as `settings`. Throws Error when there is no X display (this
     /// VTK build has no EGL/OSMesa: run under xvfb-run) or VTK cannot open a window.
     VtkReference(const Volume& volume, const Camera& camera, const RenderSettings& settings);
     ~VtkReference();

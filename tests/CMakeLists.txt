@@ -23,6 +23,19 @@ tfs_add_test_suite(selection tfs_selection)
 tfs_add_test_suite(timeline tfs_timeline)
 tfs_add_test_suite(export tfs_export)
 
+# Our crop box against VTK's cropping region on the sample CT: VTK's mapper needs an X display,
+# so the test runs under xvfb-run when there is one (bench/vtk_reference).
+find_program(XVFB_RUN xvfb-run)
+if(TARGET tfs_vtk_reference AND XVFB_RUN)
+    add_executable(tfs_vtk_tests vtk/crop_vs_vtk_test.cpp)
+    target_link_libraries(tfs_vtk_tests PRIVATE tfs_vtk_reference tfs_io tfs_render tfs_tf
+        tfs_test_support GTest::gtest_main)
+    add_test(NAME VtkCrop COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24"
+        $<TARGET_FILE:tfs_vtk_tests>)
+    set_tests_properties(VtkCrop PROPERTIES ENVIRONMENT
+        "TFS_SOURCE_DIR=${PROJECT_SOURCE_DIR}\;TFS_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endif()
+
 # The Qt studio's GUI tests (QTest under the offscreen platform).
 if(TARGET tfs_studio_gui)
     add_subdirectory(gui)
