@@ -98,6 +98,11 @@ demo() {
     log "the focus+context presentation video (512 px, captions, fisheye on the bone, even pacing)"
     "$cli" export "$project" -o "$out/presentation.mp4" --size 512 --fps 30 --captions \
         --progress-bar --pace even --monotone-pacing --cache "$out/compare/.cache"
+    # Version-2 tracks: the skin opens along a plane (clipping track, cap on) while the camera
+    # turns once about the head's axis (turntable) and the TF tweens to bone (optimal transport).
+    log "the cut-away video (a clip plane opening the skin, a turntable, skin -> bone; ~1 min)"
+    "$cli" export "$ROOT/samples/projects/ct-cutaway.json" -o "$out/cutaway.mp4" --captions \
+        --cache "$out/.tfs-cache"
     log "rendering the sample heads into $out"
     for tf in "$ROOT"/samples/tf/ct-*.json; do
         "$cli" render "$ct" --tf "$tf" --azimuth 180 --elevation 90 --zoom 1.3 --size 512 \
@@ -110,7 +115,7 @@ demo() {
     log "fusing skin and bone with votes 1/1 by editing images (paper Fig. 1): a genetic search, ~6 s"
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear
-    log "done: the presentation video $out/presentation.mp4"
+    log "done: the presentation video $out/presentation.mp4, the cut-away $out/cutaway.mp4"
     log "  the comparison video $out/compare/comparison.mp4 (linear, optimal transport, similarity),"
     log "  its plots $out/compare/change.png and $out/compare/{linear,ot,similarity}/similarity.png"
     log "  images in $out; the fused TF and its report in $out/fuse-skin-bone"
