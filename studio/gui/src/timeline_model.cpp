@@ -129,6 +129,18 @@ timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const 
     a.segments = segments_;
     a.lod = lod_;
     if (fisheyeDistortion_ > 0) a.fisheye = timeline::Fisheye{fisheyeFocus_, fisheyeDistortion_};
+    // Track keys past a shortened timeline's end stay here, out of the animation.
+    const double end = timeline::animationEnd(a) + 1e-9;
+    auto within = [end](const auto& keys) {
+        auto kept = keys;
+        kept.erase(
+            std::remove_if(kept.begin(), kept.end(), [end](const auto& k) { return k.time > end; }),
+            kept.end());
+        return kept;
+    };
+    a.tracks.camera = within(tracks_.camera);
+    a.tracks.clipping = within(tracks_.clipping);
+    a.tracks.captions = within(tracks_.captions);
     timeline::validate(a, "timeline");
     return a;
 }
@@ -137,6 +149,7 @@ void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     keys_ = animation.keyframes;
     segments_ = animation.segments;
     lod_ = animation.lod;
+    tracks_ = animation.tracks;
     thumbs_.assign(keys_.size(), QImage());
     frameSize_ = animation.width;
     fps_ = animation.fps;

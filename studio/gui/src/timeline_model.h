@@ -85,6 +85,9 @@ class TimelineModel : public QObject {
     std::vector<timeline::Keyframe> keys_;
     std::vector<timeline::Segment> segments_;
     std::vector<timeline::LodMerge> lod_;  ///< the file's merges, kept while the keys stay
+    /// The project's camera, clipping and caption tracks (version 2), kept as read: the studio
+    /// has no controls for them yet; keys past the timeline's end are left out of toAnimation.
+    timeline::Tracks tracks_;
     std::vector<QImage> thumbs_;
     timeline::Sequence sequence_;
     std::vector<QImage> frameImages_;
