@@ -57,6 +57,7 @@ class ProjectTest : public QObject {
     void unsavedChangesAreAskedForBeforeOpening();
     void savingAddsTheJsonExtension();
     void quittingAsksToo();
+    void tracksSurviveSaving();
     void cleanupTestCase();
 
   private:
@@ -239,6 +240,31 @@ void ProjectTest::unsavedChangesAreAskedForBeforeOpening() {
     QCOMPARE(asked_.size(), 3);
     QCOMPARE(int(timeline->keyframes().size()), 2);
     QVERIFY(!window_->isModified());
+}
+
+// A version-2 project's camera, clipping and caption tracks have no controls yet: the studio
+// keeps them, so a saved copy holds the same tracks.
+void ProjectTest::tracksSurviveSaving() {
+    const QString cutaway = samplePath("projects/ct-cutaway.json");
+    const timeline::Animation file = timeline::loadProject(cutaway.toStdString());
+    QVERIFY(window_->openProject(cutaway));
+    const QString copy = scratch_.filePath("cutaway-copy.json");
+    QVERIFY2(window_->saveProject(copy), qPrintable(window_->messageBar()->text()));
+    const timeline::Animation saved = timeline::loadProject(copy.toStdString());
+    QCOMPARE(saved.tracks.camera.size(), file.tracks.camera.size());
+    QVERIFY(saved.tracks.camera[0].turntable.has_value());
+    QCOMPARE(saved.tracks.camera[0].turntable->degrees, 360.0);
+    QCOMPARE(saved.tracks.clipping.size(), file.tracks.clipping.size());
+    QCOMPARE(saved.tracks.clipping[1].clipping.planes[0].d,
+             file.tracks.clipping[1].clipping.planes[0].d);
+    QVERIFY(saved.tracks.clipping[1].clipping.cap);
+    QCOMPARE(saved.tracks.captions.size(), file.tracks.captions.size());
+    QCOMPARE(saved.tracks.captions[1].text, file.tracks.captions[1].text);
+    // A second project replaces the tracks with its own (none).
+    QVERIFY(window_->openProject(skinBone()));
+    const QString plain = scratch_.filePath("plain.json");
+    QVERIFY(window_->saveProject(plain));
+    QVERIFY(timeline::loadProject(plain.toStdString()).tracks.camera.empty());
 }
 
 void ProjectTest::savingAddsTheJsonExtension() {
