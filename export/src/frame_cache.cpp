@@ -45,6 +45,11 @@ std::optional<Image> FrameCache::load(const std::string& key, int width, int hei
     }
 }
 
+bool FrameCache::contains(const std::string& key) const {
+    std::error_code ec;
+    return enabled() && std::filesystem::is_regular_file(file(key), ec);
+}
+
 void FrameCache::store(const std::string& key, const Image& image) const {
     if (!enabled()) return;
     std::error_code ec;

@@ -19,6 +19,7 @@
 
 #include "tfs/core/error.h"
 #include "tfs/core/parallel.h"
+#include "tfs/export/frame_range.h"
 
 namespace tfs::video {
 
@@ -201,6 +202,13 @@ Image FrameRenderer::render(const TransferFunction& tf, const Camera& camera) {
     return image;
 }
 
+std::optional<Image> FrameRenderer::load(const TransferFunction& tf, const Camera& camera) {
+    auto hit = cache_.load(frameKey(volumeKey_, tf, camera, settings_), settings_.width,
+                           settings_.height);
+    if (hit) ++counters_->hits;
+    return hit;
+}
+
 int FrameRenderer::rendered() const { return counters_->rendered; }
 int FrameRenderer::cacheHits() const { return counters_->hits; }
 
@@ -218,21 +226,21 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
                         const std::filesystem::path& out, const ExportSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     EncoderSettings encoder = settings.encoder;
-    if (encoder.width == 0 && encoder.height == 0) {
-        encoder.width = animation.width;
-        encoder.height = animation.height;
-    }
-    if (encoder.width < 1 || encoder.height < 1)
-        throw InputError(out.string(), "export size " + std::to_string(encoder.width) + "x" +
-                                           std::to_string(encoder.height) + " is below 1 pixel");
     const int count = static_cast<int>(sequence.frames.size());
     const int workers = std::min(resolveThreads(settings.pipeline.workers), std::max(count, 1));
-    RenderSettings render = timeline::renderSettings(animation);
-    render.width = encoder.width;
-    render.height = encoder.height;
-    const bool reusable = sameRender(render, timeline::renderSettings(animation));
-    // Frames in parallel, each on its share of the cores (all of them when there are few frames).
-    render.threads = std::max(1, resolveThreads(0) / workers);
+    const RenderSettings render = exportRenderSettings(animation, encoder, workers, out);
+    encoder.width = render.width;
+    encoder.height = render.height;
+    const bool reusable = !settings.cacheOnly && sameRender(render, timeline::renderSettings(animation));
+    const std::filesystem::path& cacheDir = settings.cacheDir;
+    if (settings.cacheOnly) {
+        if (cacheDir.empty()) throw InputError(out.string(), "assembling needs a frame cache");
+        const int missing = firstMissingFrame(animation, sequence, settings);
+        if (missing >= 0)
+            throw InputError(cacheDir.string(), "frame " + std::to_string(missing) + " of 0-" +
+                                                    std::to_string(count - 1) +
+                                                    " is not in the frame cache");
+    }
     FrameRenderer renderer(volume, settings.volumeKey, render, FrameCache(settings.cacheDir));
 
     std::vector<std::string> labels;
@@ -247,6 +255,12 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
         if (reusable && f.image.width == render.width && f.image.height == render.height) {
             image = f.image;
             ++reused;
+        } else if (settings.cacheOnly) {
+            auto cached = renderer.load(f.tf, f.camera);
+            if (!cached)
+                throw InputError(cacheDir.string(), "frame " + std::to_string(j) +
+                                                        " is missing or damaged in the frame cache");
+            image = std::move(*cached);
         } else {
             image = renderer.render(f.tf, f.camera);
         }

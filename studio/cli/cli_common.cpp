@@ -3,6 +3,7 @@
 #include <sstream>
 #include <vector>
 
+#include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 
 namespace tfs::cli {
@@ -26,6 +27,30 @@ double toNumber(const std::string& text, const std::string& what) {
 }
 
 }  // namespace
+
+std::pair<int, int> parseRange(const std::string& text, const std::string& flag) {
+    auto index = [&](const std::string& part) {
+        if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+            throw InputError(flag, "'" + text + "' is not a range A-B of indices from 0");
+        return std::stoi(part);
+    };
+    const std::size_t dash = text.find('-');
+    const int first = index(text.substr(0, dash));
+    const int last = dash == std::string::npos ? first : index(text.substr(dash + 1));
+    if (last < first) throw InputError(flag, "'" + text + "' ends before it starts");
+    return {first, last};
+}
+
+void prepareCacheFolder(const std::filesystem::path& folder, const std::string& flag) {
+    std::error_code ec;
+    if (std::filesystem::exists(folder, ec) && !std::filesystem::is_directory(folder, ec))
+        throw InputError(flag, folder.string() + " exists and is not a folder");
+    std::filesystem::create_directories(folder, ec);
+    if (ec)
+        throw InputError(flag, "cannot create the cache folder " + folder.string() + " (" +
+                                   ec.message() + ")");
+    flagged(flag, [&] { checkWritable(folder / ".tfs-probe"); });
+}
 
 void RawOptions::add(CLI::App& app) {
     app.add_option("--raw-dims", dims, "Read the file as headerless raw data of size X,Y,Z");

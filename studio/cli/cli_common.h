@@ -1,6 +1,7 @@
 #pragma once
 // Options shared by several subcommands, and the conversion of parsed text into engine types.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -30,6 +31,12 @@ struct CameraOptions {
 
 /// Parses "256" (square) or "WxH". Throws InputError.
 std::pair<int, int> parseSize(const std::string& text);
+/// Parses an inclusive index range "A-B" or "A" (0-based, A <= B). Throws InputError naming
+/// `flag`.
+std::pair<int, int> parseRange(const std::string& text, const std::string& flag);
+/// Creates `folder` when missing and checks it takes a file, before any long work. Throws
+/// InputError naming `flag` when it is a file or cannot be created or written.
+void prepareCacheFolder(const std::filesystem::path& folder, const std::string& flag);
 /// Parses "r,g,b" in 0..1 or "#rrggbb". Throws InputError.
 Rgb parseColor(const std::string& text);
 
@@ -51,6 +58,7 @@ void addSimilarityCommand(CLI::App& app);
 void addTweenCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
+void addFarmCommand(CLI::App& app);
 void addSelectCommand(CLI::App& app);
 void addViewpointCommand(CLI::App& app);
 void addMetricCheckCommand(CLI::App& app);

@@ -1,6 +1,7 @@
 // `tfstudio-cli compare PROJECT.json -o OUTDIR`: the same keyframes tweened linearly, by optimal
 // transport and by similarity, each into its own folder, with the metric sets, one plot of the
-// frame changes and a video of the three side by side.
+// frame changes and a video of the three side by side. `--segments A-B` only solves the
+// similarity tween of those segments into the cache.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -21,9 +22,14 @@ namespace {
 struct CompareArgs {
     std::string project;
     timeline::RunChoices choices;
+    SegmentChoices segments;
 };
 
 void run(const CompareArgs& a) {
+    // Only the similarity tween has something to solve and cache.
+    if (!a.segments.segments.empty())
+        return solveSegments(a.project, a.choices, a.segments.segments,
+                             timeline::TweenMethod::Similarity);
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
@@ -84,6 +90,7 @@ void addCompareCommand(CLI::App& app) {
     sub->add_option("-o,--out", c.outDir, "Output folder (linear/, ot/, similarity/, compare.json)")
         ->required();
     addTweenFlags(*sub, c);
+    a->segments.add(*sub, c);
     sub->callback([a] { run(*a); });
 }
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     tfs::cli::addTweenCommand(app);
     tfs::cli::addCompareCommand(app);
     tfs::cli::addExportCommand(app);
+    tfs::cli::addFarmCommand(app);
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
     tfs::cli::addMetricCheckCommand(app);
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
                       << "' (expected info, render, edit, similarity, select, viewpoint, tween, "
-                         "compare, export or metric-check; see "
+                         "compare, export, farm or metric-check; see "
                          "--help)\n";
             return 2;
         }

@@ -1,6 +1,6 @@
 // `tfstudio-cli tween PROJECT.json -o OUTDIR [--method similarity|linear|ot] [--pace alpha|even]
 // [--seed N]` renders an animation project (docs/timeline.md): frames, their TFs, display durations
-// and metrics.
+// and metrics. `--segments A-B` only solves those segments into the cache (a farm's tween job).
 #include <cstdio>
 #include <filesystem>
 
@@ -17,9 +17,12 @@ namespace {
 struct TweenArgs {
     std::string project;
     timeline::RunChoices choices;
+    SegmentChoices segments;
 };
 
 void run(const TweenArgs& a) {
+    if (!a.segments.segments.empty())
+        return solveSegments(a.project, a.choices, a.segments.segments, std::nullopt);
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
@@ -41,6 +44,7 @@ void addTweenCommand(CLI::App& app) {
     sub->add_option("-o,--out", c.outDir, "Output folder")->required();
     addMethodFlag(*sub, c);
     addTweenFlags(*sub, c);
+    a->segments.add(*sub, c);
     sub->callback([a] { run(*a); });
 }
 

@@ -1,5 +1,12 @@
 #include "tween_flags.h"
 
+#include <cstdio>
+#include <sstream>
+
+#include "cli_common.h"
+#include "interrupt.h"
+#include "tfs/core/error.h"
+
 namespace tfs::cli {
 
 void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
@@ -21,6 +28,58 @@ void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
 void addMethodFlag(CLI::App& sub, timeline::RunChoices& c) {
     sub.add_option("--method", c.method,
                    "linear, ot (optimal transport) or similarity: overrides every segment");
+}
+
+std::vector<std::string> tweenFlagArgs(const timeline::RunChoices& c) {
+    std::vector<std::string> a;
+    std::ostringstream coherence;
+    coherence.precision(17);
+    coherence << c.coherence;
+    if (!c.method.empty()) a.insert(a.end(), {"--method", c.method});
+    a.insert(a.end(), {"--pace", c.pace});
+    if (c.monotonePacing) a.emplace_back("--monotone-pacing");
+    if (c.seed) a.insert(a.end(), {"--seed", std::to_string(*c.seed)});
+    if (c.generations) a.insert(a.end(), {"--generations", std::to_string(*c.generations)});
+    if (c.population) a.insert(a.end(), {"--population", std::to_string(*c.population)});
+    if (c.coherence != 0) a.insert(a.end(), {"--coherence", coherence.str()});
+    if (c.noWarmStart) a.emplace_back("--no-warm-start");
+    if (c.literalTargets) a.emplace_back("--literal-targets");
+    return a;
+}
+
+void SegmentChoices::add(CLI::App& sub, timeline::RunChoices& c) {
+    sub.add_option("--segments", segments,
+                   "Solve only segments A-B (0-based) into the tween cache; write nothing else");
+    sub.add_option("--cache", c.cacheDir, "Tween cache folder (default OUTDIR/.cache)");
+}
+
+void solveSegments(const std::string& project, const timeline::RunChoices& choices,
+                   const std::string& range, std::optional<timeline::TweenMethod> method) {
+    const auto [first, last] = parseRange(range, "--segments");
+    if (choices.noCache) throw InputError("--segments", "solves into the cache: drop --no-cache");
+    const std::filesystem::path cache = choices.cacheDir.empty()
+                                            ? std::filesystem::path(choices.outDir) / ".cache"
+                                            : std::filesystem::path(choices.cacheDir);
+    prepareCacheFolder(cache, choices.cacheDir.empty() ? "-o" : "--cache");
+    timeline::LoadedRun run = timeline::loadRun(project, choices);
+    const int count = static_cast<int>(run.animation.segments.size());
+    if (last >= count)
+        throw InputError("--segments", range + " is outside the project's segments 0-" +
+                                           std::to_string(count - 1));
+    run.options.tween.keepGoing = [] { return !interrupted(); };
+    if (method) run.options.method = method;
+    const auto tweens = timeline::tweenSegments(run.volume, run.animation, run.options, first, last);
+    for (int s = first; s <= last; ++s) {
+        const timeline::SegmentTween& t = tweens[static_cast<std::size_t>(s - first)];
+        const timeline::TweenMethod m =
+            method.value_or(run.options.method.value_or(run.animation.segments[s].method));
+        if (m != timeline::TweenMethod::Similarity)
+            std::printf("segment %d: %s, nothing to solve\n", s, timeline::toString(m));
+        else
+            std::printf("segment %d: similarity, %s in %.1f s (%s)\n", s,
+                        t.cacheHit ? "from the cache" : "solved", t.seconds,
+                        (cache / ("tween-" + t.cacheKey + ".json")).string().c_str());
+    }
 }
 
 }  // namespace tfs::cli

@@ -121,7 +121,9 @@ SequenceOptions runOptions(const RunChoices& c, const std::string& volumeKey) {
     o.tween.coherenceWeight = c.coherence;
     o.tween.warmStart = !c.noWarmStart;
     o.tween.mapTargets = !c.literalTargets;
-    if (!c.noCache) o.tween.cacheDir = std::filesystem::path(c.outDir) / ".cache";
+    if (!c.noCache)
+        o.tween.cacheDir = c.cacheDir.empty() ? std::filesystem::path(c.outDir) / ".cache"
+                                              : std::filesystem::path(c.cacheDir);
     o.tween.volumeKey = volumeKey;
     return o;
 }

@@ -130,7 +130,7 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
             if (options.keepGoing && !options.keepGoing()) throw Cancelled();
             Frame f = frameAt(i);
             f.tf = ot ? transport(p1.tf, p2.tf, f.alpha) : lerp(p1.tf, p2.tf, f.alpha);
-            f.image = tfs::render(volume, f.tf, f.camera, render);
+            if (options.images) f.image = tfs::render(volume, f.tf, f.camera, render);
             out.inBetweens.push_back(std::move(f));
         }
         return finish();
@@ -152,7 +152,7 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
                     f.target1 = fj.at("target1");
                     f.target2 = fj.at("target2");
                     f.note = fj.at("note");
-                    f.image = tfs::render(volume, f.tf, f.camera, render);
+                    if (options.images) f.image = tfs::render(volume, f.tf, f.camera, render);
                     out.resolved += f.note == "re-solved";
                     out.held += f.note == "held";
                     out.inBetweens.push_back(std::move(f));
@@ -168,6 +168,9 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
             out.cacheKey = contentHash(cacheKeyText(p1, p2, segment, camera, render, options));
         }
     }
+    if (options.cacheOnly)
+        throw InputError(cacheFile.empty() ? std::string("tween cache") : cacheFile.string(),
+                         "the similarity tween is not solved (missing or damaged)");
 
     // Floors are the image metric's: what the image terms' targets are mapped onto.
     const auto metric = makeMetric(parseEnergy(options.metric).metric);
@@ -258,17 +261,62 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     return finish();
 }
 
+int sequenceLength(const Animation& animation) {
+    int frames = 1;
+    for (const Segment& s : animation.segments) frames += s.frames;
+    return frames;
+}
+
+namespace {
+
+/// Segment s with the run's method override applied, tweened as tweenAnimation does.
+SegmentTween tweenOne(const PreparedVolume& volume, const Animation& animation,
+                      const SequenceOptions& options, std::size_t s, const TweenOptions& tween) {
+    Segment seg = animation.segments[s];
+    if (options.method) seg.method = *options.method;
+    try {
+        return tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1], seg,
+                            animation.camera, renderSettings(animation), tween);
+    } catch (const InputError& e) {
+        if (!tween.cacheOnly) throw;
+        // Which segment is missing matters more to the reader than the cache file's name.
+        throw InputError("segment " + std::to_string(s) + " (keyframes " + std::to_string(s) +
+                         " -> " + std::to_string(s + 1) + ")" + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+std::vector<SegmentTween> tweenSegments(const PreparedVolume& volume, const Animation& animation,
+                                        const SequenceOptions& options, int first, int last) {
+    validate(animation, "animation");
+    const int count = static_cast<int>(animation.segments.size());
+    if (first < 0 || last < first || last >= count)
+        throw InputError("segments", std::to_string(first) + "-" + std::to_string(last) +
+                                         " is outside the animation's segments 0-" +
+                                         std::to_string(count - 1));
+    TweenOptions tween = options.tween;
+    tween.images = false;
+    std::vector<SegmentTween> out;
+    for (int s = first; s <= last; ++s)
+        out.push_back(tweenOne(volume, animation, options, static_cast<std::size_t>(s), tween));
+    return out;
+}
+
 Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation,
                         const SequenceOptions& options) {
     validate(animation, "animation");
     const RenderSettings render = renderSettings(animation);
+    // Pacing measures the in-betweens' images.
+    TweenOptions tween = options.tween;
+    if (options.pace == Pace::Even) tween.images = true;
     Sequence seq;
     auto keyframe = [&](std::size_t k, int segment, int step, int steps) {
         Frame f;
         const Keyframe& kf = animation.keyframes[k];
         f.tf = kf.tf;
         f.camera = kf.camera.value_or(animation.camera);
-        f.image = tfs::render(volume, f.tf, f.camera, render);
+        if (tween.images) f.image = tfs::render(volume, f.tf, f.camera, render);
         f.segment = segment;
         f.step = step;
         f.steps = steps;
@@ -282,8 +330,7 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
     for (std::size_t s = 0; s < animation.segments.size(); ++s) {
         Segment seg = animation.segments[s];
         if (options.method) seg.method = *options.method;
-        SegmentTween t = tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1],
-                                      seg, animation.camera, render, options.tween);
+        SegmentTween t = tweenOne(volume, animation, options, s, tween);
         if (options.pace == Pace::Even) {
             PacingOptions pacing;
             if (options.monotonePacing) pacing.metric = options.tween.metric;

@@ -28,6 +28,8 @@ class FrameCache {
     /// The cached frame, or nothing when missing, unreadable or of another size (then it is
     /// rendered again and overwritten). Throws nothing.
     [[nodiscard]] std::optional<Image> load(const std::string& key, int width, int height) const;
+    /// Whether a file for `key` is there (not whether it loads). Throws nothing.
+    [[nodiscard]] bool contains(const std::string& key) const;
     /// Writes atomically (concurrent stores of one key are safe). Throws InputError when the
     /// folder cannot be created or written.
     void store(const std::string& key, const Image& image) const;

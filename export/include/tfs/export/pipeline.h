@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,8 @@ class FrameRenderer {
     /// The cached image, else a render (then stored). Throws InputError from the renderer or an
     /// unwritable cache folder.
     Image render(const TransferFunction& tf, const Camera& camera);
+    /// The cached image only (counted as a hit), nothing when it is missing or damaged.
+    std::optional<Image> load(const TransferFunction& tf, const Camera& camera);
     [[nodiscard]] const RenderSettings& settings() const { return settings_; }
     [[nodiscard]] int rendered() const;
     [[nodiscard]] int cacheHits() const;
@@ -89,6 +92,9 @@ struct ExportSettings {
     std::string volumeKey;  ///< the volume's identity in the cache (timeline::volumeKey)
     OverlaySettings overlay;
     PipelineOptions pipeline;
+    /// Every frame from the cache, none rendered (export --assemble): a frame missing from it
+    /// throws InputError naming the first one, before anything is encoded.
+    bool cacheOnly = false;
 };
 
 struct ExportStats {
@@ -103,7 +109,7 @@ struct ExportStats {
 /// Writes the sequence as a video at `out`, frame j shown for durations[j] seconds. Frames whose
 /// tween image already has the export size are used as they are; the others are rendered from
 /// their TF and camera. Captions take the keyframes' labels. Throws as encodeFrames, and
-/// InputError for an export size below 1 pixel.
+/// InputError for an export size below 1 pixel or, with cacheOnly, a frame not in the cache.
 ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation& animation,
                         const timeline::Sequence& sequence, const std::vector<double>& durations,
                         const std::filesystem::path& out, const ExportSettings& settings);

@@ -35,13 +35,14 @@ ExportSummary exportAnimation(const PreparedVolume& volume, const Animation& ani
 /// What the command line chooses for a tween or comparison run, before it becomes options.
 struct RunChoices {
     std::string outDir, method, pace = "alpha";
+    std::string cacheDir;  ///< the tween cache; empty = OUTDIR/.cache
     std::optional<std::uint64_t> seed;
     std::optional<int> generations, population;
     double coherence = 0.0;
     bool noWarmStart = false, literalTargets = false, noCache = false, monotonePacing = false;
 };
 
-/// Options for a run: the cache in OUTDIR/.cache unless noCache. Throws InputError naming the
+/// Options for a run: the cache in cacheDir, else OUTDIR/.cache, unless noCache. Throws InputError naming the
 /// flag for an unknown method, a pace other than alpha or even, or a negative coherence.
 SequenceOptions runOptions(const RunChoices& choices, const std::string& volumeKey);
 

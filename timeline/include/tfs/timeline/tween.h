@@ -37,6 +37,13 @@ struct TweenOptions {
     std::function<bool()> keepGoing;
     /// Identity of the volume in the cache key (e.g. path, size and mtime of the file).
     std::string volumeKey;
+    /// false: frames that need no render to be made (keyframes, linear and ot in-betweens, cache
+    /// hits) get no image. For work that needs the frames' TFs only: a chunk of an export
+    /// renders its own frames at the export size, and renders nothing else.
+    bool images = true;
+    /// A similarity segment missing from the cache throws InputError instead of being solved
+    /// (export --assemble solves and renders nothing).
+    bool cacheOnly = false;
 };
 
 struct Frame {
@@ -89,9 +96,20 @@ struct Sequence {
     std::vector<SegmentTween> segments;
 };
 
-/// Tweens every segment of the animation (LOD merges are not applied here: see lod.h).
+/// Tweens every segment of the animation (LOD merges are not applied here: see lod.h). Even
+/// pacing renders its paths whatever tween.images says. Throws what tweenSegment throws; with
+/// tween.cacheOnly, InputError naming the first segment missing from the cache.
 Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation,
                         const SequenceOptions& options);
+
+/// Tweens segments first..last (0-based, inclusive) alone, as tweenAnimation would (same cache
+/// keys), without images: what a farm's tween job does to fill the cache. Throws InputError for
+/// a range outside the animation's segments, and what tweenSegment throws.
+std::vector<SegmentTween> tweenSegments(const PreparedVolume& volume, const Animation& animation,
+                                        const SequenceOptions& options, int first, int last);
+
+/// Frames of the tweened sequence (keyframes included): 1 + the sum of the segments' steps.
+int sequenceLength(const Animation& animation);
 
 /// The render settings of an animation's frames (its size; the engine's defaults otherwise).
 RenderSettings renderSettings(const Animation& animation);
