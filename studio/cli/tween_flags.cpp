@@ -60,12 +60,13 @@ void solveSegments(const std::string& project, const timeline::RunChoices& choic
     const std::filesystem::path cache = choices.cacheDir.empty()
                                             ? std::filesystem::path(choices.outDir) / ".cache"
                                             : std::filesystem::path(choices.cacheDir);
-    prepareCacheFolder(cache, choices.cacheDir.empty() ? "-o" : "--cache");
     timeline::LoadedRun run = timeline::loadRun(project, choices);
     const int count = static_cast<int>(run.animation.segments.size());
     if (last >= count)
         throw InputError("--segments", range + " is outside the project's segments 0-" +
                                            std::to_string(count - 1));
+    // Before the search, not after it.
+    prepareCacheFolder(cache, choices.cacheDir.empty() ? "-o" : "--cache");
     run.options.tween.keepGoing = [] { return !interrupted(); };
     if (method) run.options.method = method;
     const auto tweens = timeline::tweenSegments(run.volume, run.animation, run.options, first, last);
