@@ -22,6 +22,7 @@ PACKAGES=(
     qt6-base-dev qt6-charts-dev libgl-dev libqt6opengl6-dev
     xvfb xauth
     invesalius-examples mricron-data
+    slurmctld slurmd slurm-client munge
 )
 
 log() { printf '\033[1m[tfs]\033[0m %s\n' "$*" >&2; }
@@ -40,8 +41,26 @@ deps() {
     local sudo=()
     [[ $(id -u) == 0 ]] || sudo=(sudo)
     export DEBIAN_FRONTEND=noninteractive
-    "${sudo[@]}" apt-get update -q
-    "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+    # Slurm and munge are for the farm test, which starts daemons of its own: installing them
+    # must not start (or fail to start, without a slurm.conf) the system's. A policy-rc.d that
+    # denies every start does that, for this install only, where the machine has none.
+    local policy=/usr/sbin/policy-rc.d placed=0
+    if [[ ! -e $policy ]]; then
+        printf '#!/bin/sh\nexit 101\n' | "${sudo[@]}" tee "$policy" >/dev/null
+        "${sudo[@]}" chmod 755 "$policy"
+        placed=1
+    fi
+    local rc=0
+    "${sudo[@]}" apt-get update -q && "${sudo[@]}" apt-get install -y -q --no-install-recommends \
+        "${missing[@]}" || rc=$?
+    ((placed == 0)) || "${sudo[@]}" rm -f "$policy"
+    # Nor start them at the next boot, where this install is what brought them.
+    local daemon
+    for daemon in slurmctld slurmd munge; do
+        [[ " ${missing[*]} " == *" $daemon "* ]] && command -v systemctl >/dev/null &&
+            "${sudo[@]}" systemctl disable --quiet "$daemon" 2>/dev/null || true
+    done
+    return $rc
 }
 
 build() {

@@ -38,3 +38,11 @@ if(cli_tests)
     gtest_discover_tests(tfs_cli_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
         PROPERTIES ENVIRONMENT "TFS_SOURCE_DIR=${PROJECT_SOURCE_DIR}\;TFS_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endif()
+
+# `tfstudio-cli farm` against a real single-node Slurm cluster the test starts and stops itself
+# (munged, slurmctld, slurmd in the foreground; tests/farm). Skipped (77) only where the daemons
+# cannot start. Serial: its jobs use every core.
+add_test(NAME farm.slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_farm_test.sh $<TARGET_FILE:tfstudio-cli>
+        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/farm-scratch)
+set_tests_properties(farm.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
