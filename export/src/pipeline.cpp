@@ -203,8 +203,8 @@ Image FrameRenderer::render(const TransferFunction& tf, const Camera& camera) {
 }
 
 std::optional<Image> FrameRenderer::load(const TransferFunction& tf, const Camera& camera) {
-    auto hit = cache_.load(frameKey(volumeKey_, tf, camera, settings_), settings_.width,
-                           settings_.height);
+    auto hit =
+        cache_.load(frameKey(volumeKey_, tf, camera, settings_), settings_.width, settings_.height);
     if (hit) ++counters_->hits;
     return hit;
 }
@@ -231,7 +231,8 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
     const RenderSettings render = exportRenderSettings(animation, encoder, workers, out);
     encoder.width = render.width;
     encoder.height = render.height;
-    const bool reusable = !settings.cacheOnly && sameRender(render, timeline::renderSettings(animation));
+    const bool reusable =
+        !settings.cacheOnly && sameRender(render, timeline::renderSettings(animation));
     const std::filesystem::path& cacheDir = settings.cacheDir;
     if (settings.cacheOnly) {
         if (cacheDir.empty()) throw InputError(out.string(), "assembling needs a frame cache");
@@ -258,8 +259,9 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
         } else if (settings.cacheOnly) {
             auto cached = renderer.load(f.tf, f.camera);
             if (!cached)
-                throw InputError(cacheDir.string(), "frame " + std::to_string(j) +
-                                                        " is missing or damaged in the frame cache");
+                throw InputError(
+                    cacheDir.string(),
+                    "frame " + std::to_string(j) + " is missing or damaged in the frame cache");
             image = std::move(*cached);
         } else {
             image = renderer.render(f.tf, f.camera);

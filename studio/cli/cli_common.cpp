@@ -30,7 +30,8 @@ double toNumber(const std::string& text, const std::string& what) {
 
 std::pair<int, int> parseRange(const std::string& text, const std::string& flag) {
     auto index = [&](const std::string& part) {
-        if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+        if (part.empty() || part.size() > 9 ||
+            part.find_first_not_of("0123456789") != std::string::npos)
             throw InputError(flag, "'" + text + "' is not a range A-B of indices from 0");
         return std::stoi(part);
     };
@@ -47,8 +48,8 @@ void prepareCacheFolder(const std::filesystem::path& folder, const std::string& 
         throw InputError(flag, folder.string() + " exists and is not a folder");
     std::filesystem::create_directories(folder, ec);
     if (ec)
-        throw InputError(flag, "cannot create the cache folder " + folder.string() + " (" +
-                                   ec.message() + ")");
+        throw InputError(
+            flag, "cannot create the cache folder " + folder.string() + " (" + ec.message() + ")");
     flagged(flag, [&] { checkWritable(folder / ".tfs-probe"); });
 }
 

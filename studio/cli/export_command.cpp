@@ -56,7 +56,8 @@ void run(ExportArgs& a) {
     if (!a.frames.empty()) range = parseRange(a.frames, "--frames");
     const bool chunked = range || a.assemble;
     if (chunked && a.choices.noCache)
-        throw InputError(range ? "--frames" : "--assemble", "works through the cache: drop --no-cache");
+        throw InputError(range ? "--frames" : "--assemble",
+                         "works through the cache: drop --no-cache");
     const std::filesystem::path out = a.out;
     const std::filesystem::path folder = out.parent_path().empty() ? "." : out.parent_path();
     // A range of frames writes no video, so OUT's folder need not take one.
@@ -94,8 +95,8 @@ void run(ExportArgs& a) {
     s.cacheOnly = a.assemble;
     if (range) {
         s.pipeline.progress = progressPrinter(a.quiet, "rendering");
-        const video::FrameRangeStats st = video::renderFrameRange(
-            run.volume, animation, sequence, range->first, range->second, s);
+        const video::FrameRangeStats st = video::renderFrameRange(run.volume, animation, sequence,
+                                                                  range->first, range->second, s);
         std::printf("%s: frames %d-%d of 0-%zu (%d rendered, %d from the frame cache), %.1f s\n",
                     s.cacheDir.string().c_str(), range->first, range->second,
                     sequence.frames.size() - 1, st.rendered, st.cacheHits, st.seconds);

@@ -115,7 +115,8 @@ std::vector<int> allTasks(std::size_t n) {
 
 void runSubmit(FarmArgs& a) {
     // Everything is checked before anything is written or submitted.
-    if (a.project.empty()) throw InputError("farm", "a PROJECT is required (or farm status|resubmit DIR)");
+    if (a.project.empty())
+        throw InputError("farm", "a PROJECT is required (or farm status|resubmit DIR)");
     if (a.out.empty()) throw InputError("-o", "the output video is required");
     if (!a.slurm) throw InputError("farm", "choose the scheduler: --slurm (the only one so far)");
     if (a.chunks < 1 || a.chunks > 10000) throw InputError("--chunks", "must be in 1..10000");
@@ -136,9 +137,10 @@ void runSubmit(FarmArgs& a) {
     const timeline::Animation animation = structure(plan.project);
     std::error_code ec;
     if (!fs::exists(animation.volume, ec))
-        throw InputError(plan.project.string(), "volume " + animation.volume.string() + " is missing");
+        throw InputError(plan.project.string(),
+                         "volume " + animation.volume.string() + " is missing");
     checkWritable(a.video.encoder(a.out).codec == video::Codec::PngSequence ? folder / ".tfs-probe"
-                                                                             : plan.out);
+                                                                            : plan.out);
     prepareCacheFolder(plan.cache, "--cache");
     prepareCacheFolder(plan.dir, "--dir");
     plan.frames = timeline::sequenceLength(animation);
@@ -224,8 +226,10 @@ void runStatus(const std::string& dir) {
              "chunk " + std::to_string(k) + " (frames " + std::to_string(plan.chunks[k].first) +
                  "-" + std::to_string(plan.chunks[k].second) + ")");
     line(Piece::Assemble, 0, "assembly");
-    if (!past) std::printf("(no Slurm accounting here: finished pieces are told by their markers)\n");
-    std::printf("%s\n", pending == 0 ? "all done" : (std::to_string(pending) + " not done").c_str());
+    if (!past)
+        std::printf("(no Slurm accounting here: finished pieces are told by their markers)\n");
+    std::printf("%s\n",
+                pending == 0 ? "all done" : (std::to_string(pending) + " not done").c_str());
 }
 
 /// Resubmits what failed: a piece is redone when it has no marker and is not queued, or waits on
@@ -263,9 +267,9 @@ void runResubmit(const std::string& dir, const std::vector<int>& chunks, bool dr
             frames.push_back(task);
     }
     const std::string oldAssembly = plan.latestJob(Piece::Assemble, 0);
-    const bool assemble = !plan.done(Piece::Assemble, 0) &&
-                          (!frames.empty() || !tweens.empty() || !live.count(oldAssembly) ||
-                           stuck(oldAssembly));
+    const bool assemble =
+        !plan.done(Piece::Assemble, 0) &&
+        (!frames.empty() || !tweens.empty() || !live.count(oldAssembly) || stuck(oldAssembly));
     if (tweens.empty() && frames.empty() && !assemble) {
         std::printf("nothing to resubmit: every piece is done or queued\n");
         return;
@@ -334,7 +338,8 @@ void addFarmCommand(CLI::App& app) {
     sub->add_option("--cpus-per-task", a->cpus, "CPUs Slurm gives every job");
     sub->add_option("--dir", a->dir, "Farm folder: scripts, logs, job ids (default OUT.farm)");
     sub->add_option("--cache", a->cache, "Frame and tween cache (default OUT's folder/.tfs-cache)");
-    sub->add_flag("--dry-run", a->dryRun, "Write the scripts, print the sbatch commands, submit nothing");
+    sub->add_flag("--dry-run", a->dryRun,
+                  "Write the scripts, print the sbatch commands, submit nothing");
     a->video.add(*sub);
     addMethodFlag(*sub, a->choices);
     addTweenFlags(*sub, a->choices);

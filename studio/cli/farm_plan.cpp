@@ -12,9 +12,12 @@ using nlohmann::json;
 
 const char* toString(Piece piece) {
     switch (piece) {
-        case Piece::Tween: return "tween";
-        case Piece::Frames: return "frames";
-        case Piece::Assemble: return "assemble";
+        case Piece::Tween:
+            return "tween";
+        case Piece::Frames:
+            return "frames";
+        case Piece::Assemble:
+            return "assemble";
     }
     return "?";
 }
@@ -104,12 +107,18 @@ json toJson(const FarmPlan& p) {
                         {"job", s.job},
                         {"tasks", s.tasks},
                         {"dependency", s.dependency}});
-    return {{"project", p.project.string()}, {"out", p.out.string()},
-            {"cache", p.cache.string()},     {"dir", p.dir.string()},
-            {"cli", p.cli.string()},         {"tween_args", p.tweenArgs},
-            {"export_args", p.exportArgs},   {"directives", p.directives},
-            {"frames", p.frames},            {"chunks", p.chunks},
-            {"tween_segments", p.tweenSegments}, {"submissions", subs}};
+    return {{"project", p.project.string()},
+            {"out", p.out.string()},
+            {"cache", p.cache.string()},
+            {"dir", p.dir.string()},
+            {"cli", p.cli.string()},
+            {"tween_args", p.tweenArgs},
+            {"export_args", p.exportArgs},
+            {"directives", p.directives},
+            {"frames", p.frames},
+            {"chunks", p.chunks},
+            {"tween_segments", p.tweenSegments},
+            {"submissions", subs}};
 }
 
 }  // namespace
@@ -163,7 +172,8 @@ void writeFarm(const FarmPlan& plan) {
     std::error_code ec;
     for (const char* sub : {"logs", "done", "tween"})
         std::filesystem::create_directories(plan.dir / sub, ec);
-    if (ec) throw InputError(plan.dir.string(), "cannot create the farm folder (" + ec.message() + ")");
+    if (ec)
+        throw InputError(plan.dir.string(), "cannot create the farm folder (" + ec.message() + ")");
     for (Piece p : {Piece::Tween, Piece::Frames, Piece::Assemble})
         if (p != Piece::Tween || !plan.tweenSegments.empty())
             writeFileAtomic(plan.script(p), scriptText(plan, p));

@@ -123,8 +123,7 @@ std::string submit(const std::vector<std::string>& args, const std::string& scri
 
 std::map<std::string, TaskState> queued(const std::vector<std::string>& jobs) {
     if (jobs.empty()) return {};
-    const ToolResult r =
-        runTool({"squeue", "-h", "-r", "-j", joined(jobs, ','), "-o", "%i|%T|%r"});
+    const ToolResult r = runTool({"squeue", "-h", "-r", "-j", joined(jobs, ','), "-o", "%i|%T|%r"});
     // squeue fails on a list of only finished jobs ("Invalid job id specified"): none is queued.
     if (r.status != 0 && r.err.find("Invalid job id") != std::string::npos) return {};
     if (r.status != 0) throw Error("squeue failed: " + firstLine(r.err + r.out));
@@ -133,8 +132,8 @@ std::map<std::string, TaskState> queued(const std::vector<std::string>& jobs) {
 
 std::optional<std::map<std::string, TaskState>> accounted(const std::vector<std::string>& jobs) {
     if (jobs.empty() || !available("sacct")) return std::nullopt;
-    const ToolResult r = runTool(
-        {"sacct", "-n", "-P", "-X", "-j", joined(jobs, ','), "-o", "JobID,State,Reason"});
+    const ToolResult r =
+        runTool({"sacct", "-n", "-P", "-X", "-j", joined(jobs, ','), "-o", "JobID,State,Reason"});
     if (r.status != 0) return std::nullopt;  // e.g. "Slurm accounting storage is disabled"
     return parseStates(r.out);
 }

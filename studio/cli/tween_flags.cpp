@@ -69,7 +69,8 @@ void solveSegments(const std::string& project, const timeline::RunChoices& choic
     prepareCacheFolder(cache, choices.cacheDir.empty() ? "-o" : "--cache");
     run.options.tween.keepGoing = [] { return !interrupted(); };
     if (method) run.options.method = method;
-    const auto tweens = timeline::tweenSegments(run.volume, run.animation, run.options, first, last);
+    const auto tweens =
+        timeline::tweenSegments(run.volume, run.animation, run.options, first, last);
     for (int s = first; s <= last; ++s) {
         const timeline::SegmentTween& t = tweens[static_cast<std::size_t>(s - first)];
         const timeline::TweenMethod m =

@@ -54,12 +54,12 @@ std::map<std::string, std::string> files(const fs::path& folder) {
 }
 
 TEST_F(ChunksCli, AnySplitGivesTheFramesAndTheVideoOfOneLocalRun) {
-    const RunResult local = piece("export", "-o " + quote(dir_ / "local.mp4") + " --cache " +
-                                                quote(dir_ / "local-cache"));
+    const RunResult local = piece(
+        "export", "-o " + quote(dir_ / "local.mp4") + " --cache " + quote(dir_ / "local-cache"));
     ASSERT_EQ(local.exitCode, 0) << local.err;
-    const RunResult localPng = piece("export", "-o " + quote(dir_ / "local-png") +
-                                                   " --codec png --cache " +
-                                                   quote(dir_ / "local-cache"));
+    const RunResult localPng =
+        piece("export", "-o " + quote(dir_ / "local-png") + " --codec png --cache " +
+                            quote(dir_ / "local-cache"));
     ASSERT_EQ(localPng.exitCode, 0) << localPng.err;
 
     // Two splits of the same work into their own caches: pieces in a shuffled order, overlapping
@@ -67,9 +67,8 @@ TEST_F(ChunksCli, AnySplitGivesTheFramesAndTheVideoOfOneLocalRun) {
     const std::vector<std::vector<std::string>> splits{{"0-2", "3-3", "4-6"}, {"5-6", "0-4"}};
     for (std::size_t s = 0; s < splits.size(); ++s) {
         const fs::path cache = dir_ / ("cache" + std::to_string(s));
-        const RunResult tween =
-            piece("tween", "-o " + quote(dir_ / "tween") + " --cache " + quote(cache) +
-                               " --segments 0-1");
+        const RunResult tween = piece("tween", "-o " + quote(dir_ / "tween") + " --cache " +
+                                                   quote(cache) + " --segments 0-1");
         ASSERT_EQ(tween.exitCode, 0) << tween.err;
         EXPECT_NE(tween.out.find("segment 0: linear, nothing to solve"), std::string::npos)
             << tween.out;
@@ -89,8 +88,8 @@ TEST_F(ChunksCli, AnySplitGivesTheFramesAndTheVideoOfOneLocalRun) {
         EXPECT_NE(mp4.out.find("(0 rendered, 7 from the frame cache"), std::string::npos)
             << mp4.out;
         const fs::path png = dir_ / ("farm-png" + std::to_string(s));
-        const RunResult pngs = piece("export", "-o " + quote(png) + " --codec png --cache " +
-                                                   quote(cache) + " --assemble");
+        const RunResult pngs = piece(
+            "export", "-o " + quote(png) + " --codec png --cache " + quote(cache) + " --assemble");
         ASSERT_EQ(pngs.exitCode, 0) << pngs.err;
 
         EXPECT_EQ(files(png), files(dir_ / "local-png")) << "split " << s;
@@ -108,10 +107,10 @@ TEST_F(ChunksCli, AssemblyNamesTheFirstMissingFrameOrSegmentAndWritesNothing) {
     // The similarity segment is not solved: the assembly must not solve it.
     expectBadInput(piece("export", "-o " + quote(out) + " --cache " + quote(cache) + " --assemble"),
                    "segment 1 (keyframes 1 -> 2)", out);
-    ASSERT_EQ(piece("tween", "-o " + quote(dir_ / "t") + " --cache " + quote(cache) +
-                                 " --segments 1")
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        piece("tween", "-o " + quote(dir_ / "t") + " --cache " + quote(cache) + " --segments 1")
+            .exitCode,
+        0);
     ASSERT_EQ(
         piece("export", "-o " + quote(out) + " --cache " + quote(cache) + " --frames 0-2").exitCode,
         0);

@@ -42,8 +42,8 @@ struct RunChoices {
     bool noWarmStart = false, literalTargets = false, noCache = false, monotonePacing = false;
 };
 
-/// Options for a run: the cache in cacheDir, else OUTDIR/.cache, unless noCache. Throws InputError naming the
-/// flag for an unknown method, a pace other than alpha or even, or a negative coherence.
+/// Options for a run: the cache in cacheDir, else OUTDIR/.cache, unless noCache. Throws InputError
+/// naming the flag for an unknown method, a pace other than alpha or even, or a negative coherence.
 SequenceOptions runOptions(const RunChoices& choices, const std::string& volumeKey);
 
 /// The volume's identity for the tween cache: a hash of its dims, spacing, origin and voxels
