@@ -107,6 +107,10 @@ void runSubmit(FarmArgs& a) {
                              : fs::absolute(a.dir).lexically_normal();
     plan.cli = selfPath();
     const timeline::Animation animation = structure(plan.project);
+    plan.frames = timeline::sequenceLength(animation);
+    if (a.chunks > plan.frames)
+        throw InputError("--chunks", std::to_string(a.chunks) + " chunks for " +
+                                         std::to_string(plan.frames) + " frames");
     std::error_code ec;
     if (!fs::exists(animation.volume, ec))
         throw InputError(plan.project.string(),
@@ -115,10 +119,6 @@ void runSubmit(FarmArgs& a) {
                                                                             : plan.out);
     prepareCacheFolder(plan.cache, "--cache");
     prepareCacheFolder(plan.dir, "--dir");
-    plan.frames = timeline::sequenceLength(animation);
-    if (a.chunks > plan.frames)
-        throw InputError("--chunks", std::to_string(a.chunks) + " chunks for " +
-                                         std::to_string(plan.frames) + " frames");
     plan.chunks = splitFrames(plan.frames, a.chunks);
     std::optional<timeline::TweenMethod> method;
     if (!a.choices.method.empty()) method = timeline::parseMethod(a.choices.method, "--method");

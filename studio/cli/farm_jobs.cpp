@@ -36,7 +36,9 @@ std::string submitPiece(FarmPlan& plan, Piece piece, const std::vector<int>& tas
     if (!dependency.empty()) args.push_back("--dependency=" + dependency);
     if (dryRun) {
         printCommand(args, plan.script(piece));
-        return "<" + std::string(toString(piece)) + ">";
+        std::string placeholder = "<";  // built in steps: GCC 12 warns (-Wrestrict) on "<" + s
+        placeholder += toString(piece);
+        return placeholder + ">";
     }
     const std::string job = slurm::submit(args, plan.script(piece).string());
     plan.submissions.push_back({piece, job, tasks, dependency});
