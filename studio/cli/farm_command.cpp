@@ -92,7 +92,7 @@ void runSubmit(FarmArgs& a) {
     if (a.out.empty()) throw InputError("-o", "the output video is required");
     if (!a.slurm) throw InputError("farm", "choose the scheduler: --slurm (the only one so far)");
     if (a.chunks < 1 || a.chunks > 10000) throw InputError("--chunks", "must be in 1..10000");
-    if (a.cpus < 0) throw InputError("--cpus-per-task", "must be >= 1");
+    if (a.cpus < 0) throw InputError("--cpus-per-task", "must be >= 1 (0: the cluster's default)");
     if (!a.dryRun && !slurm::available("sbatch"))
         throw InputError("--slurm", "sbatch is not on PATH: run farm on a Slurm submit host");
     (void)a.video.encoder(a.out);

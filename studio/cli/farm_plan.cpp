@@ -170,6 +170,8 @@ std::vector<std::pair<int, int>> splitFrames(int frames, int chunks) {
 
 void writeFarm(const FarmPlan& plan) {
     std::error_code ec;
+    // Markers of an earlier farm run into this folder would pass its pieces off as done.
+    std::filesystem::remove_all(plan.dir / "done", ec);
     for (const char* sub : {"logs", "done", "tween"})
         std::filesystem::create_directories(plan.dir / sub, ec);
     if (ec)

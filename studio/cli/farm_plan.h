@@ -43,7 +43,8 @@ struct FarmPlan {
 /// `frames` frames cut into `chunks` contiguous ranges of (nearly) equal length.
 std::vector<std::pair<int, int>> splitFrames(int frames, int chunks);
 
-/// Writes the three scripts and farm.json into plan.dir (created; logs/ and done/ in it).
+/// Writes the three scripts and farm.json into plan.dir (created; logs/ and done/ in it, the
+/// markers of an earlier run there removed).
 /// Throws InputError when the folder cannot be written.
 void writeFarm(const FarmPlan& plan);
 /// Rewrites farm.json alone (after a submission).
