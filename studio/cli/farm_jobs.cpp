@@ -121,9 +121,10 @@ void farmResubmit(const std::string& dir, const std::vector<int>& chunks, bool d
             frames.push_back(task);
     }
     const std::string oldAssembly = plan.latestJob(Piece::Assemble, 0);
+    // Redone pieces need a new assembly, even after a finished one (--chunk on a done farm).
     const bool assemble =
-        !plan.done(Piece::Assemble, 0) &&
-        (!frames.empty() || !tweens.empty() || !live.count(oldAssembly) || stuck(oldAssembly));
+        !frames.empty() || !tweens.empty() ||
+        (!plan.done(Piece::Assemble, 0) && (!live.count(oldAssembly) || stuck(oldAssembly)));
     if (tweens.empty() && frames.empty() && !assemble) {
         std::printf("nothing to resubmit: every piece is done or queued\n");
         return;
@@ -142,6 +143,11 @@ void farmResubmit(const std::string& dir, const std::vector<int>& chunks, bool d
         std::printf("\nand submit:\n");
     } else {
         slurm::cancel(cancel);
+        // Their markers go now, not when the new jobs start: status must not call them done.
+        std::error_code ec;
+        for (int k : frames) std::filesystem::remove(plan.marker(Piece::Frames, k), ec);
+        for (int i : tweens) std::filesystem::remove(plan.marker(Piece::Tween, i), ec);
+        if (assemble) std::filesystem::remove(plan.marker(Piece::Assemble, 0), ec);
     }
     // Old jobs still running are waited for (afterany): the assembly checks every frame itself.
     std::set<std::string> running;
