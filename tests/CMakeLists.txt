@@ -45,9 +45,17 @@ endif()
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 if(cli_tests)
     add_executable(tfs_cli_tests ${cli_tests})
-    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_test_support GTest::gtest_main)
+    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_export tfs_test_support GTest::gtest_main)
     target_compile_definitions(tfs_cli_tests PRIVATE TFS_CLI_PATH="$<TARGET_FILE:tfstudio-cli>")
     add_dependencies(tfs_cli_tests tfstudio-cli)
     gtest_discover_tests(tfs_cli_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
         PROPERTIES ENVIRONMENT "TFS_SOURCE_DIR=${PROJECT_SOURCE_DIR}\;TFS_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endif()
+
+# `tfstudio-cli farm` against a real single-node Slurm cluster the test starts and stops itself
+# (munged, slurmctld, slurmd in the foreground; tests/farm). Skipped (77) only where the daemons
+# cannot start. Serial: its jobs use every core.
+add_test(NAME farm.slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_farm_test.sh $<TARGET_FILE:tfstudio-cli>
+        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/farm-scratch)
+set_tests_properties(farm.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
