@@ -247,8 +247,12 @@ void report(const Options& o, const Volume& v, const RenderSettings& s, const Re
     const double vtkRatio = r.vtk.median() / cm;
     std::printf("\nratios (medians): VTK/cached = %.1f, direct/cached = %.1f\n", vtkRatio,
                 r.direct.median() / cm);
-    std::printf("targets: cached <= 3 ms per frame: %s; VTK/cached >= 10: %s\n",
-                cm <= 3.0 ? "met" : "MISSED", vtkRatio >= 10.0 ? "met" : "MISSED");
+    const double directRatio = r.vtk.median() / r.direct.median();
+    std::printf(
+        "targets: cached <= 3 ms per frame: %s; VTK/cached >= 10: %s; VTK/direct = %.2f >= 3: "
+        "%s\n",
+        cm <= 3.0 ? "met" : "MISSED", vtkRatio >= 10.0 ? "met" : "MISSED", directRatio,
+        directRatio >= 3.0 ? "met" : "MISSED");
     const auto dc = compareImages(r.directImage, r.cachedImage);
     const auto cv = compareImages(r.cachedImage, r.vtkImage);
     std::printf(

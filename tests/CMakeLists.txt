@@ -15,7 +15,7 @@ if(TARGET tfs_io_tests)
     # The io tests write NIfTI/VTI files through VTK's writers and gzip data through zlib.
     target_link_libraries(tfs_io_tests PRIVATE tfs_tf ${VTK_LIBRARIES} ZLIB::ZLIB)
 endif()
-tfs_add_test_suite(render tfs_render tfs_tf)
+tfs_add_test_suite(render tfs_render tfs_tf tfs_io)
 tfs_add_test_suite(similarity tfs_similarity)
 tfs_add_test_suite(optimize tfs_optimize)
 tfs_add_test_suite(edit tfs_edit)

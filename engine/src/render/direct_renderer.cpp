@@ -1,4 +1,5 @@
 // The direct path: every sample is fetched from the volume, classified and shaded.
+#include <algorithm>
 #include <cmath>
 
 #include "render_internal.h"
@@ -38,29 +39,57 @@ Image renderDirect(const PreparedVolume& volume, const Lut& lut, const Camera& c
         visible->values.assign(std::size_t(settings.width) * settings.height * stride, 0.0f);
     }
 
+    // Blocks the TF leaves transparent are stepped over; the reference (skipEmptySpace off)
+    // visits every sample, and both give the same image.
+    const bool skip = settings.skipEmptySpace;
+    const std::vector<std::uint8_t> transparent =
+        skip ? transparentBlocks(v.blocks, table) : std::vector<std::uint8_t>{};
+    const BlockGrid& grid = v.blocks;
+    // A 1D TF classifies by value alone: the gradient is fetched only for samples it shows,
+    // and only when they are shaded.
+    const bool oneD = dom.gradientBins <= 1;
+    const bool shaded = settings.shading.enabled;
+    const int power = wholePower(settings.shading.specularPower);
+
     parallelFor(static_cast<int>(tiles.size()), settings.threads, [&](int t) {
         const Tile& tile = tiles[t];
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
                 const Ray ray = rays.ray(x, y);
                 Accumulator acc;
-                std::array<float, 3> p = ray.start;
-                for (int k = 0; k < ray.count && acc.a < stop; ++k) {
-                    const auto s = fetch(v, p);
-                    for (int q = 0; q < 3; ++q) p[q] += ray.step[q];
+                for (int k = 0; k < ray.count && acc.a < stop;) {
+                    const std::array<float, 3> p{ray.start[0] + float(k) * ray.step[0],
+                                                 ray.start[1] + float(k) * ray.step[1],
+                                                 ray.start[2] + float(k) * ray.step[2]};
+                    if (skip) {
+                        std::array<int, 3> cell;
+                        if (transparent[blockAt(grid, p, cell)]) {
+                            k += 1 + stepsInsideBlock(grid, p, ray.step, cell);
+                            continue;
+                        }
+                    }
+                    ++k;
+                    std::array<float, 4> s{};
+                    if (oneD)
+                        s[0] = fetchValue(v, p);
+                    else
+                        s = fetch(v, p);
                     // Linear interpolation between value bins; nearest gradient bin.
                     const float fb = dom.valueToBin(s[0]);
                     const int b0 = static_cast<int>(fb);
                     const int b1 = b0 + 1 < dom.valueBins ? b0 + 1 : b0;
                     const float f = fb - b0;
                     const int g =
-                        dom.gradientToBin(std::sqrt(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]));
+                        oneD
+                            ? 0
+                            : dom.gradientToBin(std::sqrt(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]));
                     const auto& e0 = table.entries[std::size_t(g) * dom.valueBins + b0];
                     const auto& e1 = table.entries[std::size_t(g) * dom.valueBins + b1];
                     const std::array<float, 4> e{
                         e0[0] + f * (e1[0] - e0[0]), e0[1] + f * (e1[1] - e0[1]),
                         e0[2] + f * (e1[2] - e0[2]), e0[3] + f * (e1[3] - e0[3])};
                     if (e[3] <= 0.0f) continue;
+                    if (oneD && shaded) s = fetch(v, p);
                     if (attribution) {
                         // The sample's weight on screen, split like its two bins' opacity.
                         float* out =
@@ -80,7 +109,7 @@ Image renderDirect(const PreparedVolume& volume, const Lut& lut, const Camera& c
                         }
                         out[sources] += (1.0f - acc.a) * e[3] - attributed;
                     }
-                    acc.add(e, shade(settings.shading, s, ray.towardEye, weak));
+                    acc.add(e, shade(settings.shading, s, ray.towardEye, weak, power));
                 }
                 acc.writeTo(image.pixel(x, y), settings.background);
             }

@@ -123,6 +123,11 @@ RayCache::RayCache(const PreparedVolume& volume, const Camera& camera,
     impl_->specularMax = sMax;
     const auto tiles = makeTiles(settings.width, settings.height);
     impl_->tiles.resize(tiles.size());
+    // Samples in blocks the support leaves out would be dropped: their fetch is skipped. The
+    // positions still advance one step at a time, so the cache holds what it did without this.
+    const bool skip = support && settings.skipEmptySpace;
+    const std::vector<std::uint8_t> unsupported =
+        skip ? unsupportedBlocks(v.blocks, domain, *support) : std::vector<std::uint8_t>{};
 
     parallelFor(static_cast<int>(tiles.size()), settings.threads, [&](int t) {
         TileCache& tc = impl_->tiles[t];
@@ -136,7 +141,12 @@ RayCache::RayCache(const PreparedVolume& volume, const Camera& camera,
                 tc.blockBegin.push_back(static_cast<std::uint32_t>(tc.blocks.size()));
                 const Ray ray = rays.ray(x, y);
                 std::array<float, 3> p = ray.start;
+                std::array<int, 3> cell;
                 for (int k = 0; k < ray.count; ++k) {
+                    if (skip && unsupported[blockAt(v.blocks, p, cell)]) {
+                        for (int q = 0; q < 3; ++q) p[q] += ray.step[q];
+                        continue;
+                    }
                     const auto s = fetch(v, p);
                     for (int q = 0; q < 3; ++q) p[q] += ray.step[q];
                     if (s[0] < domain.valueMin || s[0] > domain.valueMax) continue;

@@ -42,21 +42,11 @@ Ray RayGenerator::ray(int x, int y) const {
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     for (double& c : d) c /= len;
 
-    // Slab intersection with the box spanned by the voxel centres.
-    double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-    for (int q = 0; q < 3; ++q) {
-        if (std::fabs(d[q]) < 1e-12) {
-            if (o[q] < origin_[q] || o[q] > boxMax_[q]) return {};
-            continue;
-        }
-        double a = (origin_[q] - o[q]) / d[q], b = (boxMax_[q] - o[q]) / d[q];
-        if (a > b) std::swap(a, b);
-        t0 = std::max(t0, a);
-        t1 = std::min(t1, b);
-    }
     Ray r;
     r.towardEye = {float(-d[0]), float(-d[1]), float(-d[2])};
-    if (!(t1 > t0)) return r;
+    const RayInterval span = interval(o, d);
+    if (span.empty()) return r;
+    const double t0 = span.tNear, t1 = span.tFar;
     // Samples on planes at multiples of the step from the eye/view plane: no ring artifacts
     // from rays starting at different depths.
     const double first = std::ceil(t0 / step_) * step_;
@@ -65,6 +55,22 @@ Ray RayGenerator::ray(int x, int y) const {
     for (int q = 0; q < 3; ++q) {
         r.start[q] = static_cast<float>((o[q] + first * d[q] - origin_[q]) / spacing_[q]);
         r.step[q] = static_cast<float>(step_ * d[q] / spacing_[q]);
+    }
+    return r;
+}
+
+RayInterval RayGenerator::interval(const Vec3& o, const Vec3& d) const {
+    // Slab intersection with the box spanned by the voxel centres, in front of the origin.
+    RayInterval r{0.0, std::numeric_limits<double>::infinity()};
+    for (int q = 0; q < 3; ++q) {
+        if (std::fabs(d[q]) < 1e-12) {
+            if (o[q] < origin_[q] || o[q] > boxMax_[q]) return {};
+            continue;
+        }
+        double a = (origin_[q] - o[q]) / d[q], b = (boxMax_[q] - o[q]) / d[q];
+        if (a > b) std::swap(a, b);
+        r.tNear = std::max(r.tNear, a);
+        r.tFar = std::min(r.tFar, b);
     }
     return r;
 }

@@ -4,7 +4,11 @@
 #include <array>
 #include <cmath>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
+#include "empty_space.h"
 #include "tfs/core/camera.h"
 #include "tfs/render/renderer.h"
 
@@ -16,6 +20,7 @@ struct PreparedVolume::Impl {
     float vmin = 0, vmax = 1, gmax = 1;
     std::array<double, 3> centre{};
     double radius = 1;
+    render_detail::BlockGrid blocks;  ///< value range per block, for empty-space skipping
 };
 
 namespace render_detail {
@@ -30,6 +35,12 @@ struct Ray {
     int count = 0;
 };
 
+/// The part of a ray that is sampled: distances (mm) from its origin along its unit direction.
+struct RayInterval {
+    double tNear = 0.0, tFar = -1.0;
+    [[nodiscard]] bool empty() const { return !(tFar > tNear); }
+};
+
 /// Maps pixels to rays for one camera and image size.
 class RayGenerator {
   public:
@@ -38,6 +49,10 @@ class RayGenerator {
                  const RenderSettings& settings);
     [[nodiscard]] Ray ray(int x, int y) const;
     [[nodiscard]] double stepLength() const { return step_; }  ///< mm
+    /// The one place that decides where a ray (origin o, unit direction d, world mm) is
+    /// sampled, for every render path: today the box spanned by the voxel centres. Anything
+    /// that narrows the interval (a crop box, clip planes) belongs here.
+    [[nodiscard]] RayInterval interval(const Vec3& o, const Vec3& d) const;
 
   private:
     CameraFrame frame_;
@@ -46,7 +61,9 @@ class RayGenerator {
     int width_ = 1, height_ = 1;
 };
 
-/// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume.
+/// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume. The four
+/// channels of a voxel are one SSE register: the same products and sums as the scalar loop, in
+/// the same order, so both give the same bits.
 inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
     const int nx = v.volume.dims[0], ny = v.volume.dims[1], nz = v.volume.dims[2];
     int i = static_cast<int>(p[0]), j = static_cast<int>(p[1]), k = static_cast<int>(p[2]);
@@ -57,6 +74,16 @@ inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::arra
     const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
     const std::array<float, 4>* c = v.voxels.data() + k * sz + j * sy + i;
     std::array<float, 4> out;
+#if defined(__SSE2__)
+    const auto at = [&](std::size_t o) { return _mm_loadu_ps(c[o].data()); };
+    const auto lerp = [](__m128 a, __m128 b, __m128 t) {
+        return _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
+    };
+    const __m128 tx = _mm_set1_ps(fx), ty = _mm_set1_ps(fy), tz = _mm_set1_ps(fz);
+    const __m128 c00 = lerp(at(0), at(sx), tx), c10 = lerp(at(sy), at(sy + sx), tx);
+    const __m128 c01 = lerp(at(sz), at(sz + sx), tx), c11 = lerp(at(sz + sy), at(sz + sy + sx), tx);
+    _mm_storeu_ps(out.data(), lerp(lerp(c00, c10, ty), lerp(c01, c11, ty), tz));
+#else
     for (int q = 0; q < 4; ++q) {
         const float c00 = c[0][q] + fx * (c[sx][q] - c[0][q]);
         const float c10 = c[sy][q] + fx * (c[sy + sx][q] - c[sy][q]);
@@ -65,7 +92,26 @@ inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::arra
         const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
         out[q] = c0 + fz * (c1 - c0);
     }
+#endif
     return out;
+}
+
+/// The interpolated value alone at a voxel-index position (what classifies a 1D TF's sample).
+inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+    const int nx = v.volume.dims[0], ny = v.volume.dims[1], nz = v.volume.dims[2];
+    int i = static_cast<int>(p[0]), j = static_cast<int>(p[1]), k = static_cast<int>(p[2]);
+    i = i < 0 ? 0 : (i > nx - 2 ? nx - 2 : i);
+    j = j < 0 ? 0 : (j > ny - 2 ? ny - 2 : j);
+    k = k < 0 ? 0 : (k > nz - 2 ? nz - 2 : k);
+    const float fx = p[0] - i, fy = p[1] - j, fz = p[2] - k;
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
+    const std::array<float, 4>* c = v.voxels.data() + k * sz + j * sy + i;
+    const float c00 = c[0][0] + fx * (c[sx][0] - c[0][0]);
+    const float c10 = c[sy][0] + fx * (c[sy + sx][0] - c[sy][0]);
+    const float c01 = c[sz][0] + fx * (c[sz + sx][0] - c[sz][0]);
+    const float c11 = c[sz + sy][0] + fx * (c[sz + sy + sx][0] - c[sz + sy][0]);
+    const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+    return c0 + fz * (c1 - c0);
 }
 
 /// Shading factors of one sample: colour' = diffuse * colour + specular (white).
@@ -74,11 +120,28 @@ struct ShadeTerms {
     float specular;
 };
 
+/// x^n by squaring, for n >= 0: a whole specular power costs a few products instead of pow.
+inline float powInt(float x, int n) {
+    float r = 1.0f;
+    while (n > 0) {
+        if (n & 1) r *= x;
+        x *= x;
+        n >>= 1;
+    }
+    return r;
+}
+
+/// The specular power as a small whole number (the usual case), or -1 for std::pow.
+inline int wholePower(float p) {
+    return p >= 0.0f && p <= 256.0f && p == std::floor(p) ? static_cast<int>(p) : -1;
+}
+
 /// Phong with a headlight (light and eye along `towardEye`), two-sided. Where the gradient is
 /// too weak to define a normal, fades to unshaded (ambient + diffuse), so homogeneous regions
-/// are neither black nor shiny.
+/// are neither black nor shiny. `power` >= 0 (wholePower) raises by squaring: the direct path's
+/// choice; the cached path keeps std::pow so that its cached terms stay as they were.
 inline ShadeTerms shade(const Shading& s, const std::array<float, 4>& sample,
-                        const std::array<float, 3>& towardEye, float weakGradient) {
+                        const std::array<float, 3>& towardEye, float weakGradient, int power = -1) {
     if (!s.enabled) return {1.0f, 0.0f};
     const float g2 = sample[1] * sample[1] + sample[2] * sample[2] + sample[3] * sample[3];
     const float g = std::sqrt(g2);
@@ -90,7 +153,8 @@ inline ShadeTerms shade(const Shading& s, const std::array<float, 4>& sample,
     ndotl = ndotl > 1.0f ? 1.0f : ndotl;
     const float w = g >= weakGradient ? 1.0f : g / weakGradient;
     const float phong = s.ambient + s.diffuse * ndotl;
-    return {w * phong + (1.0f - w) * flat, w * s.specular * std::pow(ndotl, s.specularPower)};
+    const float highlight = power >= 0 ? powInt(ndotl, power) : std::pow(ndotl, s.specularPower);
+    return {w * phong + (1.0f - w) * flat, w * s.specular * highlight};
 }
 
 /// A LUT made ready for compositing: opacity corrected to the step, colour premultiplied.

@@ -1,6 +1,7 @@
 #pragma once
-// A minimal parallel-for: work items are claimed from an atomic counter by `threads` workers.
-// No global pool: callers choose the thread count (0 = all hardware threads).
+// A minimal parallel-for: work items are claimed from an atomic counter by the caller and up to
+// `threads` - 1 helpers from a process-wide pool of threads started once (0 = all hardware
+// threads). Calls may nest and may come from several threads at once.
 #include <functional>
 
 namespace tfs {

@@ -33,6 +33,10 @@ struct RenderSettings {
     int valueBins = 4096;            ///< classification grid along data values (at most
                                      ///< 65536 / gradientBins: 1024 for 2D TFs by default)
     int gradientBins = 64;           ///< along gradient magnitude (2D TFs), 2..256
+    /// Step over blocks of the volume the TF leaves transparent (direct path) or the support
+    /// leaves out (RayCache build). Off is the reference that visits every sample; both give
+    /// the same image and the same cache.
+    bool skipEmptySpace = true;
 };
 
 /// A volume made ready for rendering: value and gradient interleaved per voxel (so one trilinear
