@@ -30,3 +30,7 @@ find_package(benchmark REQUIRED)
 add_executable(tfs-bench-energy energy_bench.cpp)
 target_link_libraries(tfs-bench-energy PRIVATE tfs_edit tfs_io tfs_render tfs_tf tfs_core
     benchmark::benchmark)
+
+# A clinical-size CT resampled from the sample one (docs/benchmarks.md, Clinical-size volumes).
+add_executable(tfs-bench-make-clinical make_clinical.cpp)
+target_link_libraries(tfs-bench-make-clinical PRIVATE tfs_io tfs_core CLI11::CLI11)

@@ -1,7 +1,7 @@
 // tfs-bench-render: milliseconds per frame while the TF changes every frame, for the direct
 // path, the cached path (RayCache) and VTK's vtkFixedPointVolumeRayCastMapper, with the same
 // view, TFs and render settings, in one run. Usage:
-//   tfs-bench-render CT.nhdr TFDIR [--frames N] [--size 256] [--out DIR]
+//   tfs-bench-render CT.nhdr TFDIR [--frames N] [--size 256] [--out DIR] [--no-skip]
 // TFDIR holds ct-skin.json and ct-bone.json; timed frame f renders their blend with weight
 // f/(N-1), so the last frame is the bone TF.
 #include <CLI/CLI.hpp>
@@ -34,6 +34,7 @@ struct Options {
     std::string ct, tfDir, out;
     int frames = 50, size = 256, warmup = 3, threads = 0;
     bool noShading = false;
+    bool noSkip = false;
 };
 
 // Wall time is what a user waits; process CPU time (all threads) is the work itself, which
@@ -131,6 +132,7 @@ RenderSettings makeSettings(const Options& o, const Volume& volume) {
     s.threads = o.threads;
     s.shading.enabled = !o.noShading;  // the defaults are the Phong terms the brief names
     s.earlyTermination = 0.99f;
+    s.skipEmptySpace = !o.noSkip;
     return s;
 }
 
@@ -220,6 +222,7 @@ void report(const Options& o, const Volume& v, const RenderSettings& s, const Re
         s.shading.enabled ? "Phong headlight (.25/.65/.25/24)" : "unshaded", s.earlyTermination);
     std::printf("TF: %d frames blending ct-skin.json -> ct-bone.json (+%d warm-up)\n", o.frames,
                 o.warmup);
+    std::printf("empty-space skipping: %s\n", s.skipEmptySpace ? "on" : "off");
     std::printf("threads: tfstudio %d, VTK mapper %d, hardware %d; load average at start %s\n\n",
                 resolveThreads(o.threads), r.vtkThreads, resolveThreads(0), r.loadAverage.c_str());
 
@@ -275,6 +278,7 @@ int run(int argc, char** argv) {
         ->check(CLI::Range(0, 256));
     app.add_option("--out", o.out, "folder for the last frame of each path as PNG");
     app.add_flag("--no-shading", o.noShading, "unshaded (emission-absorption) on every path");
+    app.add_flag("--no-skip", o.noSkip, "direct path and cache build without empty-space skipping");
     CLI11_PARSE(app, argc, argv);
 
     if (!o.out.empty()) std::filesystem::create_directories(o.out);  // fail before the work

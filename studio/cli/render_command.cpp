@@ -33,9 +33,9 @@ void run(const RenderArgs& a) {
     // Read everything and check the output folder before the (long) render.
     const TransferFunction tf = loadTransferFunction(a.tf);
     checkWritable(a.output);
-    const Volume volume = loadVolume(a.volume, a.raw.layout());
+    Volume volume = loadVolume(a.volume, a.raw.layout());
     const auto start = std::chrono::steady_clock::now();
-    const PreparedVolume prepared(volume);
+    const PreparedVolume prepared(std::move(volume));  // one copy of the voxels, not two
     Image image;
     if (a.cached) {
         const RayCache cache(prepared, camera, settings, prepared.lutDomain(settings, is2D(tf)));

@@ -170,9 +170,9 @@ Image changePlot(const std::vector<const SequenceMetrics*>& runs,
 LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices) {
     (void)runOptions(choices, {});  // flags first: a typo must not cost a volume load
     Animation animation = loadProject(project);
-    const Volume loaded = loadVolume(animation.volume);
-    LoadedRun run{std::move(animation), PreparedVolume(loaded),
-                  runOptions(choices, volumeKey(loaded))};
+    Volume loaded = loadVolume(animation.volume);
+    const auto key = volumeKey(loaded);
+    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)), runOptions(choices, key)};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
     return run;
 }

@@ -42,23 +42,76 @@ std::vector<std::uint8_t> unsupportedBlocks(const BlockGrid& grid, const LutDoma
     return blocksOutside(grid, dom, used);
 }
 
-int stepsInsideBlock(const BlockGrid& grid, const std::array<float, 3>& p,
-                     const std::array<float, 3>& step, const std::array<int, 3>& cell) {
-    float steps = 1e9f;
+SkipLevel fineLevel(const BlockGrid& grid, std::vector<std::uint8_t> skipped) {
+    SkipLevel level;
+    level.size = kSkipBlock;
+    level.blocks = grid.blocks;
+    level.skipped = std::move(skipped);
+    return level;
+}
+
+SkipLevel coarseLevel(const SkipLevel& fine, int factor) {
+    SkipLevel c;
+    c.size = fine.size * factor;
+    for (int q = 0; q < 3; ++q) c.blocks[q] = (fine.blocks[q] + factor - 1) / factor;
+    c.skipped.assign(std::size_t(c.blocks[0]) * c.blocks[1] * c.blocks[2], 1);
+    for (int bz = 0; bz < fine.blocks[2]; ++bz)
+        for (int by = 0; by < fine.blocks[1]; ++by)
+            for (int bx = 0; bx < fine.blocks[0]; ++bx)
+                if (!fine.skipped[(std::size_t(bz) * fine.blocks[1] + by) * fine.blocks[0] + bx])
+                    c.skipped[(std::size_t(bz / factor) * c.blocks[1] + by / factor) * c.blocks[0] +
+                              bx / factor] = 0;
+    return c;
+}
+
+VisibleBox visibleBox(const BlockGrid& grid, const std::vector<std::uint8_t>& skipped) {
+    std::array<int, 3> lo{grid.blocks}, hi{-1, -1, -1};
+    for (int bz = 0; bz < grid.blocks[2]; ++bz)
+        for (int by = 0; by < grid.blocks[1]; ++by)
+            for (int bx = 0; bx < grid.blocks[0]; ++bx) {
+                if (skipped[grid.index(bx, by, bz)]) continue;
+                const int b[3] = {bx, by, bz};
+                for (int q = 0; q < 3; ++q) {
+                    lo[q] = std::min(lo[q], b[q]);
+                    hi[q] = std::max(hi[q], b[q]);
+                }
+            }
+    VisibleBox box;
+    if (hi[0] < 0) return box;
+    box.empty = false;
     for (int q = 0; q < 3; ++q) {
-        const int b = cell[q] / kSkipBlock;
-        if (step[q] > 0.0f) {
-            // The last block also holds the positions clamped into its last cell.
-            if (b + 1 >= grid.blocks[q]) continue;
-            steps = std::min(steps, (float((b + 1) * kSkipBlock) - p[q]) / step[q]);
-        } else if (step[q] < 0.0f) {
-            if (b == 0) continue;  // positions below 0 are clamped into block 0
-            steps = std::min(steps, (float(b * kSkipBlock) - p[q]) / step[q]);
-        }
+        // Positions below 0 are clamped into the first block, those past the last cell into
+        // the last one.
+        box.lo[q] = lo[q] == 0 ? -1e30f : float(lo[q] * kSkipBlock);
+        box.hi[q] = hi[q] == grid.blocks[q] - 1 ? 1e30f : float((hi[q] + 1) * kSkipBlock);
     }
-    // Position p + n * step stays inside while n < steps; one step of margin for rounding.
-    const float n = std::floor(steps) - 1.0f;
-    return n > 0.0f ? (n < 1e8f ? static_cast<int>(n) : 100000000) : 0;
+    return box;
+}
+
+void clipToBox(const VisibleBox& box, const std::array<float, 3>& start,
+               const std::array<float, 3>& step, int& first, int& last) {
+    if (box.empty) {
+        last = first;
+        return;
+    }
+    double k0 = first, k1 = last;
+    for (int q = 0; q < 3; ++q) {
+        if (step[q] == 0.0f) {
+            if (start[q] < box.lo[q] - 1e-3f || start[q] > box.hi[q] + 1e-3f) k1 = k0;
+            continue;
+        }
+        double a = (double(box.lo[q]) - start[q]) / step[q];
+        double b = (double(box.hi[q]) - start[q]) / step[q];
+        if (a > b) std::swap(a, b);
+        k0 = std::max(k0, std::floor(a) - 1.0);
+        k1 = std::min(k1, std::ceil(b) + 1.0);
+    }
+    if (k1 <= k0) {
+        last = first;
+        return;
+    }
+    first = static_cast<int>(k0);
+    last = static_cast<int>(k1);
 }
 
 }  // namespace tfs::render_detail

@@ -5,6 +5,7 @@
 // fetching: the image is the one without skipping, bit for bit.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,18 @@ std::vector<std::uint8_t> transparentBlocks(const BlockGrid& grid, const Composi
 std::vector<std::uint8_t> unsupportedBlocks(const BlockGrid& grid, const LutDomain& domain,
                                             const std::vector<std::uint8_t>& support);
 
+/// Where samples can be seen at all: positions (voxel-index coordinates) in [lo, hi) per axis,
+/// the box around every block a render does not skip; outside it every block is skipped.
+struct VisibleBox {
+    std::array<float, 3> lo{}, hi{};
+    bool empty = true;
+};
+VisibleBox visibleBox(const BlockGrid& grid, const std::vector<std::uint8_t>& skipped);
+/// Narrows the samples [first, last) of a ray (sample k at start + k * step) to those that may
+/// lie in `box`, with a sample of margin each side for rounding.
+void clipToBox(const VisibleBox& box, const std::array<float, 3>& start,
+               const std::array<float, 3>& step, int& first, int& last);
+
 /// The block of the cell fetch() reads for position p (voxel-index coordinates); `cell` gets
 /// that cell.
 inline std::size_t blockAt(const BlockGrid& grid, const std::array<float, 3>& p,
@@ -55,10 +68,61 @@ inline std::size_t blockAt(const BlockGrid& grid, const std::array<float, 3>& p,
     return grid.index(cell[0] / kSkipBlock, cell[1] / kSkipBlock, cell[2] / kSkipBlock);
 }
 
+/// Skip flags of one render over blocks of `size` cells (a multiple of kSkipBlock): the fine
+/// level is the block grid's, a coarse one crosses empty space in fewer, longer jumps.
+struct SkipLevel {
+    int size = kSkipBlock;
+    std::array<int, 3> blocks{};
+    std::vector<std::uint8_t> skipped;
+
+    [[nodiscard]] std::size_t index(const std::array<int, 3>& cell) const {
+        return (std::size_t(cell[2] / size) * blocks[1] + cell[1] / size) * blocks[0] +
+               cell[0] / size;
+    }
+};
+/// The fine level from per-block flags of `grid`.
+SkipLevel fineLevel(const BlockGrid& grid, std::vector<std::uint8_t> skipped);
+/// Blocks of `factor`^3 fine blocks, skipped where all of theirs are.
+SkipLevel coarseLevel(const SkipLevel& fine, int factor);
+
+/// The cell fetch() reads for position p (voxel-index coordinates).
+inline std::array<int, 3> cellAt(const BlockGrid& grid, const std::array<float, 3>& p) {
+    std::array<int, 3> cell;
+    for (int q = 0; q < 3; ++q) {
+        const int c = static_cast<int>(p[q]);
+        cell[q] = c < 0 ? 0 : (c > grid.cells[q] - 1 ? grid.cells[q] - 1 : c);
+    }
+    return cell;
+}
+
 /// Steps a ray can surely take from `p` (voxel-index coordinates, in the cell `cell`) without
-/// leaving that cell's block, one step of margin for rounding; 0 when unsure.
-int stepsInsideBlock(const BlockGrid& grid, const std::array<float, 3>& p,
-                     const std::array<float, 3>& step, const std::array<int, 3>& cell);
+/// leaving that cell's block of `level`; 0 when unsure. `inverseStep` holds 1 / step per axis
+/// (0 where the ray does not move along it). Inline: called once per block a ray crosses.
+inline int stepsInsideBlock(const SkipLevel& level, const std::array<float, 3>& p,
+                            const std::array<float, 3>& inverseStep,
+                            const std::array<int, 3>& cell) {
+    float steps = 1e9f;
+    for (int q = 0; q < 3; ++q) {
+        const int b = cell[q] / level.size;
+        if (inverseStep[q] > 0.0f) {
+            // The last block also holds the positions clamped into its last cell.
+            if (b + 1 < level.blocks[q])
+                steps = std::min(steps, (float((b + 1) * level.size) - p[q]) * inverseStep[q]);
+        } else if (inverseStep[q] < 0.0f) {
+            // Positions below 0 are clamped into block 0.
+            if (b > 0) steps = std::min(steps, (float(b * level.size) - p[q]) * inverseStep[q]);
+        }
+    }
+    // Position p + n * step stays inside while n < steps. A hundredth of a step of margin
+    // covers the rounding of p and of this estimate (both far below it).
+    const float n = std::ceil(steps - 0.01f) - 1.0f;
+    return n > 0.0f ? (n < 1e8f ? static_cast<int>(n) : 100000000) : 0;
+}
+/// 1 / step per axis, 0 where the step is 0.
+inline std::array<float, 3> inverseSteps(const std::array<float, 3>& step) {
+    return {step[0] != 0.0f ? 1.0f / step[0] : 0.0f, step[1] != 0.0f ? 1.0f / step[1] : 0.0f,
+            step[2] != 0.0f ? 1.0f / step[2] : 0.0f};
+}
 
 template <class Values>
 BlockGrid makeBlockGrid(const std::array<int, 3>& dims, const Values& values) {

@@ -97,13 +97,14 @@ float gradientPercentile(const std::vector<std::array<float, 4>>& voxels) {
 
 }  // namespace
 
-PreparedVolume::PreparedVolume(const Volume& volume) : impl_(std::make_unique<Impl>()) {
-    validate(volume);
-    for (int d : volume.dims)
+PreparedVolume::PreparedVolume(Volume input) : impl_(std::make_unique<Impl>()) {
+    validate(input);
+    for (int d : input.dims)
         if (d < 2)
-            throw InputError(volume.source,
+            throw InputError(input.source,
                              "needs at least 2 voxels along each axis to be rendered");
-    impl_->volume = volume;
+    impl_->volume = std::move(input);  // taken over, not copied, when the caller moves it in
+    const Volume& volume = impl_->volume;
     const auto range = valueRange(volume);
     // The classification grid spans the values in float: a wider span is not a number there.
     if (double(range[1]) - double(range[0]) > 1e37)
@@ -117,9 +118,8 @@ PreparedVolume::PreparedVolume(const Volume& volume) : impl_(std::make_unique<Im
     impl_->vmax = range[1] > range[0] ? range[1] : range[0] + width;
     computeGradients(*impl_);
     impl_->gmax = gradientPercentile(impl_->voxels);
-    const Volume& stored = impl_->volume;
     impl_->blocks = render_detail::makeBlockGrid(
-        stored.dims, [&](int i, int j, int k) { return stored.at(i, j, k); });
+        volume.dims, [&](int i, int j, int k) { return volume.at(i, j, k); });
     const auto e = volume.extent();
     impl_->centre = {volume.origin[0] + e[0] / 2, volume.origin[1] + e[1] / 2,
                      volume.origin[2] + e[2] / 2};

@@ -3,6 +3,7 @@
 // positions, shade the same way and composite the same way.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -61,57 +62,66 @@ class RayGenerator {
     int width_ = 1, height_ = 1;
 };
 
-/// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume. The four
-/// channels of a voxel are one SSE register: the same products and sums as the scalar loop, in
-/// the same order, so both give the same bits.
-inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+/// The first of the 8 voxels a trilinear sample at p reads and its weights (voxel-index
+/// coordinates; positions outside are clamped into the border cells).
+struct Corner {
+    std::size_t index;
+    float fx, fy, fz;
+    std::size_t sy, sz;
+};
+inline Corner corner(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
     const int nx = v.volume.dims[0], ny = v.volume.dims[1], nz = v.volume.dims[2];
     int i = static_cast<int>(p[0]), j = static_cast<int>(p[1]), k = static_cast<int>(p[2]);
     i = i < 0 ? 0 : (i > nx - 2 ? nx - 2 : i);
     j = j < 0 ? 0 : (j > ny - 2 ? ny - 2 : j);
     k = k < 0 ? 0 : (k > nz - 2 ? nz - 2 : k);
-    const float fx = p[0] - i, fy = p[1] - j, fz = p[2] - k;
-    const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
-    const std::array<float, 4>* c = v.voxels.data() + k * sz + j * sy + i;
+    const std::size_t sy = static_cast<std::size_t>(nx), sz = sy * ny;
+    return {k * sz + j * sy + i, p[0] - i, p[1] - j, p[2] - k, sy, sz};
+}
+
+/// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume. The four
+/// channels of a voxel are one SSE register: the same products and sums as the scalar loop, in
+/// the same order, so both give the same bits.
+inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+    const Corner q = corner(v, p);
+    const std::array<float, 4>* c = v.voxels.data() + q.index;
+    const std::size_t sx = 1, sy = q.sy, sz = q.sz;
     std::array<float, 4> out;
 #if defined(__SSE2__)
     const auto at = [&](std::size_t o) { return _mm_loadu_ps(c[o].data()); };
     const auto lerp = [](__m128 a, __m128 b, __m128 t) {
         return _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
     };
-    const __m128 tx = _mm_set1_ps(fx), ty = _mm_set1_ps(fy), tz = _mm_set1_ps(fz);
+    const __m128 tx = _mm_set1_ps(q.fx), ty = _mm_set1_ps(q.fy), tz = _mm_set1_ps(q.fz);
     const __m128 c00 = lerp(at(0), at(sx), tx), c10 = lerp(at(sy), at(sy + sx), tx);
     const __m128 c01 = lerp(at(sz), at(sz + sx), tx), c11 = lerp(at(sz + sy), at(sz + sy + sx), tx);
     _mm_storeu_ps(out.data(), lerp(lerp(c00, c10, ty), lerp(c01, c11, ty), tz));
 #else
-    for (int q = 0; q < 4; ++q) {
-        const float c00 = c[0][q] + fx * (c[sx][q] - c[0][q]);
-        const float c10 = c[sy][q] + fx * (c[sy + sx][q] - c[sy][q]);
-        const float c01 = c[sz][q] + fx * (c[sz + sx][q] - c[sz][q]);
-        const float c11 = c[sz + sy][q] + fx * (c[sz + sy + sx][q] - c[sz + sy][q]);
-        const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-        out[q] = c0 + fz * (c1 - c0);
+    for (int ch = 0; ch < 4; ++ch) {
+        const float c00 = c[0][ch] + q.fx * (c[sx][ch] - c[0][ch]);
+        const float c10 = c[sy][ch] + q.fx * (c[sy + sx][ch] - c[sy][ch]);
+        const float c01 = c[sz][ch] + q.fx * (c[sz + sx][ch] - c[sz][ch]);
+        const float c11 = c[sz + sy][ch] + q.fx * (c[sz + sy + sx][ch] - c[sz + sy][ch]);
+        const float c0 = c00 + q.fy * (c10 - c00), c1 = c01 + q.fy * (c11 - c01);
+        out[ch] = c0 + q.fz * (c1 - c0);
     }
 #endif
     return out;
 }
 
-/// The interpolated value alone at a voxel-index position (what classifies a 1D TF's sample).
+/// The interpolated value alone at a voxel-index position (what classifies a 1D TF's sample),
+/// from the volume's own floats (a quarter of the bytes of `voxels`): the same value, to the
+/// bit, as fetch()'s first channel.
 inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
-    const int nx = v.volume.dims[0], ny = v.volume.dims[1], nz = v.volume.dims[2];
-    int i = static_cast<int>(p[0]), j = static_cast<int>(p[1]), k = static_cast<int>(p[2]);
-    i = i < 0 ? 0 : (i > nx - 2 ? nx - 2 : i);
-    j = j < 0 ? 0 : (j > ny - 2 ? ny - 2 : j);
-    k = k < 0 ? 0 : (k > nz - 2 ? nz - 2 : k);
-    const float fx = p[0] - i, fy = p[1] - j, fz = p[2] - k;
-    const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
-    const std::array<float, 4>* c = v.voxels.data() + k * sz + j * sy + i;
-    const float c00 = c[0][0] + fx * (c[sx][0] - c[0][0]);
-    const float c10 = c[sy][0] + fx * (c[sy + sx][0] - c[sy][0]);
-    const float c01 = c[sz][0] + fx * (c[sz + sx][0] - c[sz][0]);
-    const float c11 = c[sz + sy][0] + fx * (c[sz + sy + sx][0] - c[sz + sy][0]);
-    const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-    return c0 + fz * (c1 - c0);
+    const Corner q = corner(v, p);
+    const float* c = v.volume.data.data() + q.index;
+    const std::size_t sx = 1, sy = q.sy, sz = q.sz;
+    const float c00 = c[0] + q.fx * (c[sx] - c[0]);
+    const float c10 = c[sy] + q.fx * (c[sy + sx] - c[sy]);
+    const float c01 = c[sz] + q.fx * (c[sz + sx] - c[sz]);
+    const float c11 = c[sz + sy] + q.fx * (c[sz + sy + sx] - c[sz + sy]);
+    const float c0 = c00 + q.fy * (c10 - c00), c1 = c01 + q.fy * (c11 - c01);
+    return c0 + q.fz * (c1 - c0);
 }
 
 /// Shading factors of one sample: colour' = diffuse * colour + specular (white).

@@ -40,11 +40,14 @@ struct RenderSettings {
 };
 
 /// A volume made ready for rendering: value and gradient interleaved per voxel (so one trilinear
-/// fetch yields both), and the ranges the classification grid spans. Build once, render often.
+/// fetch yields both), the ranges the classification grid spans and a min-max block grid for
+/// empty-space skipping. Build once, render often. Memory per voxel: the volume itself (4 bytes,
+/// float) and value + gradient (16 bytes); moving the volume in (std::move) avoids a second copy
+/// of the first.
 class PreparedVolume {
   public:
     /// Throws InputError when the volume fails validate().
-    explicit PreparedVolume(const Volume& volume);
+    explicit PreparedVolume(Volume volume);
     ~PreparedVolume();
     PreparedVolume(PreparedVolume&&) noexcept;
     PreparedVolume& operator=(PreparedVolume&&) noexcept;
