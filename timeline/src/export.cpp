@@ -172,7 +172,8 @@ LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choice
     Animation animation = loadProject(project);
     Volume loaded = loadVolume(animation.volume);
     const auto key = volumeKey(loaded);
-    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)), runOptions(choices, key)};
+    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)),
+                  runOptions(choices, key)};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
     return run;
 }
