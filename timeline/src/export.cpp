@@ -172,12 +172,13 @@ Image changePlot(const std::vector<const SequenceMetrics*>& runs,
 LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices) {
     (void)runOptions(choices, {});  // flags first: a typo must not cost a volume load
     Animation animation = loadProject(project);
-    const Volume loaded = loadVolume(animation.volume);
+    Volume loaded = loadVolume(animation.volume);
     for (std::size_t k = 0; k < animation.tracks.clipping.size(); ++k)
         validate(animation.tracks.clipping[k].clipping, loaded,
                  project.string() + ": tracks.clipping[" + std::to_string(k) + "].clipping");
-    LoadedRun run{std::move(animation), PreparedVolume(loaded),
-                  runOptions(choices, volumeKey(loaded))};
+    const auto key = volumeKey(loaded);
+    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)),
+                  runOptions(choices, key)};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
     return run;
 }
