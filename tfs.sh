@@ -193,10 +193,17 @@ sanitize_build() {
 sanitize() {
     sanitize_build
     sanitizer_env
-    log "the library suites under ASan + UBSan"
-    # Only the library suites are built here: CTest's placeholders for the CLI and GUI suites
-    # (*_NOT_BUILT) are left out.
-    (cd "$SAN_BUILD" && ctest --output-on-failure -j "$JOBS" --timeout 900 -E "_NOT_BUILT")
+    log "the library suites under ASan + UBSan (${LIBRARY_SUITES[*]})"
+    # Each suite's executable whole (the CLI, GUI and cluster tests need programs this tree
+    # does not build), $JOBS at a time; a failing suite prints the end of its log.
+    export TFS_SOURCE_DIR=$ROOT TFS_BINARY_DIR=$SAN_BUILD
+    printf '%s\n' "${LIBRARY_SUITES[@]}" | xargs -P "$JOBS" -I{} sh -c '
+        log=$0/tests/sanitize-{}.log
+        if "$0/tests/tfs_{}_tests" --gtest_brief=1 >"$log" 2>&1; then
+            echo "[tfs] {}: $(tail -n 1 "$log")" >&2
+        else
+            echo "[tfs] {} FAILED under the sanitizers:" >&2; tail -n 60 "$log" >&2; exit 255
+        fi' "$SAN_BUILD"
 }
 
 # Each harness for TFS_FUZZ_SECONDS from its seed corpus (fuzz/corpus); a crash, a sanitizer
