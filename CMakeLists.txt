@@ -34,7 +34,9 @@ find_package(TfsOpenCV REQUIRED)
 # Components listed one by one: a bare find_package(VTK) drags VTK's Qt5 module in.
 find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel IOImage IOXML IOLegacy ImagingCore
-    CommonMisc DICOMParser)
+    CommonMisc)
+# DICOM through GDCM (Debian libgdcm-dev): every transfer syntax it decodes.
+find_package(GDCM REQUIRED)
 
 include(cmake/TfsModule.cmake)
 

@@ -14,7 +14,7 @@ JOBS=${TFS_JOBS:-$(nproc)}
 
 PACKAGES=(
     g++ cmake make pkg-config ca-certificates
-    libvtk9-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+    libvtk9-dev libgdcm-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
     nlohmann-json3-dev libcli11-dev libspdlog-dev zlib1g-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libx264-dev ffmpeg

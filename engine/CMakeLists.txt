@@ -1,8 +1,8 @@
-# Engine modules, in dependency order. No Qt anywhere here; VTK stays private to io.
+# Engine modules, in dependency order. No Qt anywhere here; VTK and GDCM stay private to io.
 tfs_add_module(core PUBLIC_DEPS Threads::Threads PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs)
 tfs_add_module(text PUBLIC_DEPS tfs_core PRIVATE_DEPS Freetype::Freetype)
 tfs_add_module(tf PUBLIC_DEPS tfs_core PRIVATE_DEPS nlohmann_json::nlohmann_json)
-tfs_add_module(io PUBLIC_DEPS tfs_core PRIVATE_DEPS ${VTK_LIBRARIES} ZLIB::ZLIB)
+tfs_add_module(io PUBLIC_DEPS tfs_core PRIVATE_DEPS ${VTK_LIBRARIES} gdcmMSFF ZLIB::ZLIB)
 tfs_add_module(render PUBLIC_DEPS tfs_core tfs_tf)
 tfs_add_module(similarity PUBLIC_DEPS tfs_core PRIVATE_DEPS opencv_core opencv_imgproc)
 tfs_add_module(optimize PUBLIC_DEPS tfs_core)

@@ -7,13 +7,17 @@ target_link_libraries(tfs_test_support PUBLIC tfs_core GTest::gtest)
 target_compile_definitions(tfs_test_support PRIVATE TFS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TFS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# DICOM series written with GDCM (io and CLI tests).
+add_library(tfs_test_dicom STATIC support/dicom_series_writer.cpp)
+target_link_libraries(tfs_test_dicom PUBLIC tfs_core tfs_test_support PRIVATE tfs_io gdcmMSFF)
+
 tfs_add_test_suite(core tfs_core)
 tfs_add_test_suite(text tfs_text)
 tfs_add_test_suite(tf tfs_tf)
 tfs_add_test_suite(io tfs_io)
 if(TARGET tfs_io_tests)
     # The io tests write NIfTI/VTI files through VTK's writers and gzip data through zlib.
-    target_link_libraries(tfs_io_tests PRIVATE tfs_tf ${VTK_LIBRARIES} ZLIB::ZLIB)
+    target_link_libraries(tfs_io_tests PRIVATE tfs_tf tfs_test_dicom ${VTK_LIBRARIES} ZLIB::ZLIB)
 endif()
 tfs_add_test_suite(render tfs_render tfs_tf)
 tfs_add_test_suite(similarity tfs_similarity)
@@ -32,7 +36,8 @@ endif()
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 if(cli_tests)
     add_executable(tfs_cli_tests ${cli_tests})
-    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_test_support GTest::gtest_main)
+    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_test_support tfs_test_dicom
+        GTest::gtest_main)
     target_compile_definitions(tfs_cli_tests PRIVATE TFS_CLI_PATH="$<TARGET_FILE:tfstudio-cli>")
     add_dependencies(tfs_cli_tests tfstudio-cli)
     gtest_discover_tests(tfs_cli_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dicom_writer.h"
@@ -50,7 +51,7 @@ TEST(Dicom, CtSeriesKeepsHuSpacingOriginAndSliceOrder) {
     EXPECT_NEAR(v.origin[0], -50.0, 1e-4);
     EXPECT_NEAR(v.origin[1], -60.0, 1e-4);
     EXPECT_NEAR(v.origin[2], 10.0, 1e-4);
-    EXPECT_EQ(v.sourceType, ScalarType::UInt16);
+    EXPECT_EQ(v.sourceType, ScalarType::Int16);  // HU: stored uint16 minus 1024
     EXPECT_EQ(v.source, dir.string());
     EXPECT_EQ(test::countMismatches(v, hu), 0);
 }
@@ -84,7 +85,7 @@ TEST(Dicom, SignedPixelsWithFractionalSlope) {
     }
     writeSeries(dir, slices);
     const Volume v = loadVolume(dir);
-    EXPECT_EQ(v.sourceType, ScalarType::Int16);
+    EXPECT_EQ(v.sourceType, ScalarType::Float32);  // a fractional slope makes fractional values
     EXPECT_NEAR(v.spacing[2], 2.0, 1e-4);
     EXPECT_EQ(test::countMismatches(v,
                                     [](int i, int j, int k) {
@@ -101,21 +102,35 @@ TEST(DicomErrors, EmptyOrNonDicomFolder) {
     test::expectInputError(dir, "no readable DICOM");
 }
 
-TEST(DicomErrors, TwoSeriesInOneFolder) {
+TEST(Dicom, TwoSeriesInOneFolderReadTheLargestWithANotice) {
     const auto dir = test::scratchDir();
     std::vector<test::DicomSlice> slices;
-    for (int k = 0; k < 4; ++k) {
-        slices.push_back(ctSlice(k % 2, 2.5 * (k % 2)));
-        if (k >= 2) slices.back().seriesUid = "1.2.826.0.1.3680043.2.1125.7.2";
+    for (int k = 0; k < 5; ++k) {
+        slices.push_back(ctSlice(k % 3, 2.5 * (k % 3)));
+        if (k >= 3) slices.back().seriesUid = "1.2.826.0.1.3680043.2.1125.7.2";
     }
     writeSeries(dir, slices);
-    test::expectInputError(dir, "2 DICOM series");
+    const Volume v = loadVolume(dir);
+    EXPECT_EQ(v.dims[2], 3);
+    ASSERT_EQ(v.notices.size(), 1u);
+    EXPECT_NE(v.notices[0].find("2 DICOM series"), std::string::npos) << v.notices[0];
 }
 
-TEST(DicomErrors, MissingOrDuplicatedSlice) {
+TEST(Dicom, AMissingSliceIsInterpolatedWithANotice) {
     const auto dir = test::scratchDir();
     writeSeries(dir, {ctSlice(0, 0.0), ctSlice(1, 2.5), ctSlice(2, 7.5)});
-    test::expectInputError(dir, "unevenly spaced");
+    const Volume v = loadVolume(dir);
+    EXPECT_EQ(v.dims[2], 4);
+    EXPECT_NEAR(v.spacing[2], 2.5, 1e-6);
+    ASSERT_EQ(v.notices.size(), 1u);
+    EXPECT_NE(v.notices[0].find("resampled to 4 slices 2.5 mm apart"), std::string::npos)
+        << v.notices[0];
+    // The missing slice at 5 mm is the mean of its neighbours at 2.5 and 7.5 mm.
+    EXPECT_FLOAT_EQ(v.at(2, 1, 2), 0.5f * (hu(2, 1, 1) + hu(2, 1, 2)));
+}
+
+TEST(DicomErrors, DuplicatedSlice) {
+    const auto dir = test::scratchDir();
     const auto dup = dir / "dup";
     std::filesystem::create_directory(dup);
     writeSeries(dup, {ctSlice(0, 0.0), ctSlice(1, 2.5), ctSlice(2, 2.5)});
@@ -129,15 +144,27 @@ TEST(DicomErrors, TruncatedPixelData) {
     test::expectInputError(dir, "a.dcm: DICOM file is truncated (pixel data holds 28 of 40 bytes)");
 }
 
-TEST(DicomErrors, CompressedPixelData) {
+TEST(DicomErrors, EncapsulatedLengthInAnUncompressedSyntax) {
     const auto dir = test::scratchDir();
     writeSeries(dir, {ctSlice(0, 0.0), ctSlice(1, 2.5)});
-    // Mark b.dcm's pixel data as encapsulated (undefined length), as JPEG syntaxes store it.
+    // Mark the pixel data as encapsulated (undefined length) in an explicit little endian file.
     auto bytes = test::dicomFile(ctSlice(1, 2.5));
     const std::size_t at = bytes.size() - 2 * kRows * kColumns - 4;
     for (int b = 0; b < 4; ++b) bytes[at + b] = 0xFF;
     test::writeFile(dir / "a.dcm", "", bytes);
-    test::expectInputError(dir, "a.dcm: compressed (encapsulated) DICOM pixel data");
+    test::expectInputError(dir, "a.dcm: DICOM file GDCM cannot parse (truncated or corrupt?)");
+}
+
+TEST(DicomErrors, UnknownTransferSyntax) {
+    const auto dir = test::scratchDir();
+    writeSeries(dir, {ctSlice(0, 0.0), ctSlice(1, 2.5)});
+    auto bytes = test::dicomFile(ctSlice(1, 2.5));
+    const std::string known = "1.2.840.10008.1.2.1", unknown = "1.2.840.10008.9.9.9";
+    const auto at = std::search(bytes.begin(), bytes.end(), known.begin(), known.end());
+    ASSERT_NE(at, bytes.end());
+    std::copy(unknown.begin(), unknown.end(), at);
+    test::writeFile(dir / "a.dcm", "", bytes);
+    test::expectInputError(dir, "a.dcm: unknown DICOM transfer syntax 1.2.840.10008.9.9.9");
 }
 
 }  // namespace

@@ -39,9 +39,14 @@ TEST(Nifti, Int16RoundTripKeepsValuesSpacingAndOrigin) {
         EXPECT_NEAR(v.spacing[0], 0.5, 1e-6);
         EXPECT_NEAR(v.spacing[1], 0.75, 1e-6);
         EXPECT_NEAR(v.spacing[2], 2.5, 1e-6);
-        EXPECT_NEAR(v.origin[0], 4.0, 1e-5);
-        EXPECT_NEAR(v.origin[1], -6.0, 1e-5);
+        // The file's RAS (4, -6, 8) in the patient frame LPS; its axes point right, anterior.
+        EXPECT_NEAR(v.origin[0], -4.0, 1e-5);
+        EXPECT_NEAR(v.origin[1], 6.0, 1e-5);
         EXPECT_NEAR(v.origin[2], 8.0, 1e-5);
+        EXPECT_TRUE(v.orientationKnown);
+        EXPECT_NEAR(v.axes[0][0], -1.0, 1e-9);
+        EXPECT_NEAR(v.axes[1][1], -1.0, 1e-9);
+        EXPECT_NEAR(v.axes[2][2], 1.0, 1e-9);
         EXPECT_EQ(v.sourceType, ScalarType::Int16);
         EXPECT_EQ(
             test::countMismatches(v, [](int i, int j, int k) { return rampValue(i, j, k, -300); }),

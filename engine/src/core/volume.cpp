@@ -1,5 +1,6 @@
 #include "tfs/core/volume.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -89,6 +90,24 @@ std::array<float, 2> valueRange(const Volume& volume) {
         hi = v > hi ? v : hi;
     }
     return {lo, hi};
+}
+
+void makeRightHanded(Volume& volume) {
+    const auto& a = volume.axes;
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if (det >= 0.0) return;
+    const std::size_t slice = static_cast<std::size_t>(volume.dims[0]) * volume.dims[1];
+    const int n = volume.dims[2];
+    if (volume.data.size() == slice * n)
+        for (int k = 0; k < n / 2; ++k)
+            std::swap_ranges(volume.data.begin() + k * slice, volume.data.begin() + (k + 1) * slice,
+                             volume.data.begin() + (n - 1 - k) * slice);
+    for (int c = 0; c < 3; ++c) {
+        volume.origin[c] += (n - 1) * volume.spacing[2] * volume.axes[2][c];
+        volume.axes[2][c] = -volume.axes[2][c];
+    }
 }
 
 void validate(const Volume& volume) {

@@ -49,8 +49,8 @@ void checkDicomPixelData(const std::filesystem::path& file, std::size_t expected
         }
         if (length == 0xFFFFFFFFu)
             throw InputError(folder, name +
-                                         ": compressed (encapsulated) DICOM pixel data is not "
-                                         "supported; decompress the series first");
+                                         ": DICOM pixel data of undefined length (encapsulated) "
+                                         "under an uncompressed transfer syntax");
         if (length < expectedBytes)
             throw InputError(folder, name + ": DICOM pixel data holds " + std::to_string(length) +
                                          " bytes, rows x columns need " +

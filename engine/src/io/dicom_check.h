@@ -1,6 +1,6 @@
 #pragma once
-// A size check on DICOM files that vtkDICOMImageReader lacks: it reads a file whose pixel data
-// are cut short without complaint, leaving garbage in the missing part.
+// A size check on uncompressed DICOM files, done before GDCM decodes them: it names how much of
+// the pixel data a truncated file holds.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -9,8 +9,8 @@ namespace tfs::io_detail {
 
 /// Finds the PixelData element of `file` and checks that it holds `expectedBytes` and that the
 /// file holds all of it. Throws InputError naming `folder` and the file for short or
-/// compressed (encapsulated) pixel data. Files where no PixelData element can be located
-/// (big-endian syntaxes) pass unchecked.
+/// pixel data of undefined length (encapsulated) in a file of an uncompressed transfer syntax.
+/// Files where no PixelData element can be located (big-endian syntaxes) pass unchecked.
 void checkDicomPixelData(const std::filesystem::path& file, std::size_t expectedBytes,
                          const std::string& folder);
 

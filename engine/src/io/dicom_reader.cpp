@@ -1,161 +1,284 @@
-#include <DICOMAppHelper.h>
-#include <vtkDICOMImageReader.h>
-#include <vtkImageData.h>
-#include <vtkObjectFactory.h>
-#include <vtkPointData.h>
+// A DICOM series through GDCM: every transfer syntax GDCM decodes, several series per folder,
+// single files and multi-frame images; geometry regularised by stackToVolume.
+#include <gdcmImage.h>
+#include <gdcmImageReader.h>
+#include <gdcmPhotometricInterpretation.h>
+#include <gdcmPixelFormat.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "dicom_check.h"
+#include "dicom_geometry.h"
+#include "dicom_scan.h"
 #include "raw_data.h"
 #include "readers.h"
 #include "tfs/core/error.h"
-#include "vtk_support.h"
 
 namespace tfs::io_detail {
 
+namespace fs = std::filesystem;
+
 namespace {
 
-// Exposes the parse results that vtkDICOMImageReader keeps to itself: the series found and the
-// slices' positions along the slice normal, in the order VTK stacks them.
-class SeriesReader : public vtkDICOMImageReader {
-  public:
-    static SeriesReader* New();
-    vtkTypeMacro(SeriesReader, vtkDICOMImageReader)
+template <class T>
+void convert(const char* bytes, std::size_t count, std::vector<float>& out, int bitsStored,
+             bool isSigned) {
+    out.resize(count);
+    for (std::size_t p = 0; p < count; ++p) {
+        T v;
+        std::memcpy(&v, bytes + p * sizeof(T), sizeof(T));
+        auto wide = static_cast<std::int64_t>(v);
+        if constexpr (std::is_integral_v<T>) {
+            // Keep the stored bits only (overlays may sit above them), sign-extended.
+            if (bitsStored > 0 && bitsStored < int(8 * sizeof(T))) {
+                const std::int64_t mask = (std::int64_t(1) << bitsStored) - 1;
+                wide &= mask;
+                if (isSigned && (wide >> (bitsStored - 1)) & 1) wide -= mask + 1;
+            }
+            out[p] = static_cast<float>(wide);
+        } else {
+            out[p] = static_cast<float>(v);
+        }
+    }
+}
 
-        std::size_t seriesCount() {
-        std::vector<std::string> uids;
-        AppHelper->GetSeriesUIDs(uids);
-        return uids.size();
-    }
-    std::vector<std::pair<float, std::string>> stackedSlices() {
-        std::vector<std::pair<float, std::string>> slices;
-        AppHelper->GetImagePositionPatientFilenamePairs(slices, false);  // as VTK orders them
-        return slices;
-    }
+struct Decoded {
+    std::vector<std::vector<float>> frames;  ///< stored values, rows x columns each
+    double slope = 1.0, intercept = 0.0;
+    int bitsAllocated = 16;
+    bool isSigned = false, isFloat = false;
+    double spacing[3] = {1, 1, 1};
+    double origin[3] = {0, 0, 0};
+    double cosines[6] = {1, 0, 0, 0, 1, 0};
 };
-vtkStandardNewMacro(SeriesReader);
 
-std::array<double, 3> sliceNormal(const float* orientation) {
-    const double r[3] = {orientation[0], orientation[1], orientation[2]};
-    const double c[3] = {orientation[3], orientation[4], orientation[5]};
-    std::array<double, 3> n = {r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2],
-                               r[0] * c[1] - r[1] * c[0]};
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (len < 1e-6) return {0.0, 0.0, 1.0};  // no ImageOrientationPatient: assume axial
-    for (double& v : n) v /= len;
-    return n;
+std::string syntaxName(const DicomFile& f) {
+    const auto ts = gdcm::TransferSyntax::GetTSType(f.transferSyntax.c_str());
+    return ts == gdcm::TransferSyntax::TS_END ? f.transferSyntax
+                                              : std::string(gdcm::TransferSyntax::GetTSString(ts));
 }
 
-std::string baseName(const std::string& path) {
-    return std::filesystem::path(path).filename().string();
+Decoded decode(const DicomFile& f, const std::string& folder) {
+    const std::string name = f.path.filename().string();
+    if (!f.knownSyntax)
+        throw InputError(folder, name + ": unknown DICOM transfer syntax " + f.transferSyntax +
+                                     " (not one GDCM decodes)");
+    const auto ts = gdcm::TransferSyntax::GetTSType(f.transferSyntax.c_str());
+    const bool uncompressed = f.transferSyntax.empty() ||
+                              ts == gdcm::TransferSyntax::ImplicitVRLittleEndian ||
+                              ts == gdcm::TransferSyntax::ExplicitVRLittleEndian;
+    if (uncompressed && f.bitsAllocated >= 8)
+        checkDicomPixelData(
+            f.path, std::size_t(f.rows) * f.columns * (f.bitsAllocated / 8) * f.frames, folder);
+    gdcm::ImageReader reader;
+    reader.SetFileName(f.path.c_str());
+    bool read = false;
+    try {
+        read = reader.Read();
+    } catch (const std::exception&) {
+        read = false;
+    }
+    if (!read)
+        throw InputError(folder, name + ": GDCM cannot read the DICOM image (" + syntaxName(f) +
+                                     "; truncated or corrupt file?)");
+    const gdcm::Image& image = reader.GetImage();
+    const gdcm::PixelFormat& pf = image.GetPixelFormat();
+    if (pf.GetSamplesPerPixel() != 1)
+        throw InputError(folder, name + ": holds " + std::to_string(pf.GetSamplesPerPixel()) +
+                                     "-component (colour) DICOM images; only scalar volumes are "
+                                     "supported");
+    const unsigned* dims = image.GetDimensions();
+    const unsigned frames = image.GetNumberOfDimensions() > 2 ? dims[2] : 1;
+    if (int(dims[0]) != f.columns || int(dims[1]) != f.rows)
+        throw InputError(folder, name + ": image size disagrees with its header");
+    Decoded d;
+    d.bitsAllocated = pf.GetBitsAllocated();
+    d.isSigned = pf.GetPixelRepresentation() == 1;
+    const std::size_t plane = std::size_t(dims[0]) * dims[1];
+    const std::size_t bytesPerPixel = pf.GetPixelSize();
+    const unsigned long length = image.GetBufferLength();
+    if (length < plane * bytesPerPixel * frames)
+        throw InputError(folder, name + ": DICOM pixel data holds " + std::to_string(length) +
+                                     " bytes, rows x columns need " +
+                                     std::to_string(plane * bytesPerPixel * frames));
+    std::vector<char> buffer(length);
+    if (!image.GetBuffer(buffer.data()))
+        throw InputError(folder, name + ": GDCM cannot decode the pixel data (" + syntaxName(f) +
+                                     "; truncated or corrupt?)");
+    const int stored = pf.GetBitsStored();
+    for (unsigned k = 0; k < frames; ++k) {
+        const char* p = buffer.data() + k * plane * bytesPerPixel;
+        std::vector<float> values;
+        switch (pf.GetScalarType()) {
+            case gdcm::PixelFormat::UINT8:
+                convert<std::uint8_t>(p, plane, values, stored, false);
+                break;
+            case gdcm::PixelFormat::INT8:
+                convert<std::int8_t>(p, plane, values, stored, true);
+                break;
+            case gdcm::PixelFormat::UINT12:
+            case gdcm::PixelFormat::UINT16:
+                convert<std::uint16_t>(p, plane, values, stored, false);
+                break;
+            case gdcm::PixelFormat::INT12:
+            case gdcm::PixelFormat::INT16:
+                convert<std::int16_t>(p, plane, values, stored, true);
+                break;
+            case gdcm::PixelFormat::UINT32:
+                convert<std::uint32_t>(p, plane, values, stored, false);
+                break;
+            case gdcm::PixelFormat::INT32:
+                convert<std::int32_t>(p, plane, values, stored, true);
+                break;
+            case gdcm::PixelFormat::FLOAT32:
+                d.isFloat = true;
+                convert<float>(p, plane, values, 0, true);
+                break;
+            case gdcm::PixelFormat::FLOAT64:
+                d.isFloat = true;
+                convert<double>(p, plane, values, 0, true);
+                break;
+            default:
+                throw InputError(folder, name + ": DICOM pixels of type " +
+                                             pf.GetScalarTypeAsString() + " are not supported");
+        }
+        d.frames.push_back(std::move(values));
+    }
+    d.slope = image.GetSlope();
+    d.intercept = image.GetIntercept();
+    // GDCM applies the modality LUT only for some SOP classes; read the tags of the others.
+    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    auto number = [&](std::uint16_t e, double fallback) {
+        const gdcm::Tag tag(0x0028, e);
+        if (!ds.FindDataElement(tag)) return fallback;
+        const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
+        if (!bv) return fallback;
+        const std::string s(bv->GetPointer(), bv->GetLength());
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        return end == s.c_str() || !std::isfinite(v) ? fallback : v;
+    };
+    d.intercept = number(0x1052, d.intercept);
+    d.slope = number(0x1053, d.slope);
+    if (d.slope == 0.0) d.slope = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        d.spacing[a] = image.GetSpacing(a);
+        d.origin[a] = image.GetOrigin(a);
+    }
+    for (int a = 0; a < 6; ++a) d.cosines[a] = image.GetDirectionCosines(a);
+    return d;
 }
 
-std::string millimetres(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g mm", v);
-    return text;
-}
+bool integral(double v) { return std::abs(v - std::round(v)) < 1e-9; }
 
 }  // namespace
 
-Volume readDicomSeries(const std::filesystem::path& folder) {
-    const std::string file = displayName(folder);
-    // VTK opens every entry of the folder: a FIFO (or a device) would block it for ever.
+Volume readDicomSeries(const fs::path& path, const std::string& selector) {
+    const std::string file = displayName(path);
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-        const auto status = entry.symlink_status(ec);
-        if (ec) break;
-        if (!std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status) &&
-            !std::filesystem::is_symlink(status))
-            throw InputError(file, "folder holds " + entry.path().filename().string() +
-                                       ", which is not a regular file (a pipe or device); a "
-                                       "DICOM folder must hold files only");
-        if (std::filesystem::is_symlink(status) &&
-            !std::filesystem::is_regular_file(entry.status(ec)) &&
-            !std::filesystem::is_directory(entry.status(ec)))
-            throw InputError(file, "folder holds " + entry.path().filename().string() +
-                                       ", a link to something that is not a regular file");
+    const bool isFolder = fs::is_directory(path, ec);
+    const fs::path folder =
+        isFolder ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
+    std::string wanted = selector;
+    if (!isFolder && wanted.empty() && lowerCase(path.filename().string()) != "dicomdir") {
+        DicomFile own;
+        if (readDicomHeader(path, own) != HeaderResult::Image)
+            throw InputError(file, "is not a DICOM image file GDCM can read");
+        wanted = own.seriesUid;
     }
-    auto reader = vtkSmartPointer<SeriesReader>::New();
-    reader->SetDirectoryName(file.c_str());
-    std::vector<std::pair<float, std::string>> slices;
-    {
-        VtkMessageCapture capture;  // VTK complains about every non-DICOM file it meets
-        reader->UpdateInformation();
-        slices = reader->stackedSlices();
-    }
-    if (slices.empty()) throw InputError(file, "folder holds no readable DICOM image files");
-    if (const std::size_t n = reader->seriesCount(); n > 1)
-        throw InputError(file, "folder holds " + std::to_string(n) +
-                                   " DICOM series; give a folder with one series");
-    if (reader->GetNumberOfComponents() != 1)
-        throw InputError(file, "holds " + std::to_string(reader->GetNumberOfComponents()) +
-                                   "-component (colour) DICOM images; only scalar volumes are "
-                                   "supported");
-    const int bits = reader->GetBitsAllocated();
-    if (bits != 8 && bits != 16)
-        throw InputError(file, "DICOM images with " + std::to_string(bits) +
-                                   " bits allocated are not supported (8 or 16 are read)");
+    auto scanned = scanDicomFolder(folder, isFolder ? file : displayName(folder));
+    std::vector<DicomSeriesInfo> infos;
+    for (const auto& s : scanned) infos.push_back(s.info);
+    const DicomSeriesInfo& chosen = selectDicomSeries(infos, wanted, file);
+    const DicomSeriesFiles& series = scanned[chosen.number - 1];
 
-    // VTK takes the slice spacing from the first two slices only; a missing slice or a
-    // duplicate would silently distort the volume, so check them all.
-    const bool descending = slices.size() > 1 && slices.front().first > slices.back().first;
-    auto ascending = slices;
-    if (descending) std::reverse(ascending.begin(), ascending.end());
-    double spacingZ = 0.0;
-    for (std::size_t i = 1; i < ascending.size(); ++i) {
-        const double step = ascending[i].first - ascending[i - 1].first;
-        if (step < 1e-4)
-            throw InputError(file, "two DICOM slices lie at the same position (" +
-                                       baseName(ascending[i - 1].second) + ", " +
-                                       baseName(ascending[i].second) + ")");
-        if (i == 1) spacingZ = step;
-        if (std::abs(step - spacingZ) > 0.01 * spacingZ + 1e-3)
-            throw InputError(file, "DICOM slices are unevenly spaced: " + millimetres(step) +
-                                       " before " + baseName(ascending[i].second) + ", " +
-                                       millimetres(spacingZ) +
-                                       " between the first two "
-                                       "(a missing slice?)");
-    }
+    Volume volume;
+    std::vector<std::string> notices;
+    if (scanned.size() > 1 && selector.empty() && isFolder)
+        notices.push_back(file + ": folder holds " + std::to_string(scanned.size()) +
+                          " DICOM series; reading the largest, number " +
+                          std::to_string(chosen.number) + " (" + chosen.modality + ", " +
+                          std::to_string(chosen.slices) + " slices" +
+                          (chosen.description.empty() ? "" : ", '" + chosen.description + "'") +
+                          "); choose another with --series UID|N");
 
-    const std::size_t sliceBytes =
-        static_cast<std::size_t>(reader->GetWidth()) * reader->GetHeight() * (bits / 8);
-    for (const auto& slice : slices) checkDicomPixelData(slice.second, sliceBytes, file);
-
-    updateReader(reader, file, "cannot read DICOM series");
-    vtkImageData* image = reader->GetOutput();
-    // VTK stacks rows bottom-up and slices by descending position; store DICOM's own row order
-    // and slices by ascending position along the normal instead, so that voxel (i, j, k) is
-    // column i, row j of the k-th slice and the origin is that slice's ImagePositionPatient.
-    Volume volume = toVolume(image, image->GetPointData()->GetScalars(), file, true, descending);
-    volume.sourceType = bits == 8                               ? ScalarType::UInt8
-                        : reader->GetPixelRepresentation() == 1 ? ScalarType::Int16
-                                                                : ScalarType::UInt16;
-    if (slices.size() > 1) volume.spacing[2] = spacingZ;
-
-    // VTK has applied RescaleSlope/Intercept already. With a non-integer slope it reads signed
-    // 16-bit pixels as unsigned, which puts negative raw values 65536 * slope too high.
-    const double slope = reader->GetRescaleSlope();
-    const double intercept = reader->GetRescaleOffset();
-    if (image->GetScalarType() == VTK_FLOAT && bits == 16 &&
-        reader->GetPixelRepresentation() == 1 && slope != 0.0) {
-        for (float& v : volume.data) {
-            const double stored = std::round((v - intercept) / slope);
-            if (stored >= 32768.0) v = static_cast<float>(v - 65536.0 * slope);
+    SliceStack stack;
+    const DicomFile& first = series.files.front();
+    stack.columns = first.columns;
+    stack.rows = first.rows;
+    bool anyFloat = false, rescaleIntegral = true, identity = true, anySigned = false;
+    int bits = 0;
+    for (const DicomFile& f : series.files) {
+        if (f.rows != stack.rows || f.columns != stack.columns)
+            throw InputError(file, f.path.filename().string() + ": DICOM image of " +
+                                       std::to_string(f.columns) + "x" + std::to_string(f.rows) +
+                                       " pixels in a series of " + std::to_string(stack.columns) +
+                                       "x" + std::to_string(stack.rows));
+        Decoded d = decode(f, file);
+        anyFloat = anyFloat || d.isFloat;
+        anySigned = anySigned || d.isSigned;
+        bits = std::max(bits, d.bitsAllocated);
+        rescaleIntegral = rescaleIntegral && integral(d.slope) && integral(d.intercept);
+        identity = identity && d.slope == 1.0 && d.intercept == 0.0;
+        if (&f == &first) {
+            stack.columnSpacing = d.spacing[0];
+            stack.rowSpacing = d.spacing[1];
+            stack.orientationKnown = f.hasOrientation || d.frames.size() > 1;
+            for (int c = 0; c < 3; ++c) {
+                stack.row[c] = f.hasOrientation ? f.orientation[c] : d.cosines[c];
+                stack.column[c] = f.hasOrientation ? f.orientation[3 + c] : d.cosines[3 + c];
+            }
+        }
+        const std::array<double, 3> normal = {
+            stack.row[1] * stack.column[2] - stack.row[2] * stack.column[1],
+            stack.row[2] * stack.column[0] - stack.row[0] * stack.column[2],
+            stack.row[0] * stack.column[1] - stack.row[1] * stack.column[0]};
+        for (std::size_t k = 0; k < d.frames.size(); ++k) {
+            StackSlice s;
+            s.name = f.path.filename().string();
+            if (d.frames.size() > 1) s.name += " frame " + std::to_string(k + 1);
+            const bool positioned = f.hasPosition || d.frames.size() > 1;
+            for (int c = 0; c < 3; ++c)
+                s.position[c] = positioned ? (f.hasPosition && d.frames.size() == 1 ? f.position[c]
+                                                                                    : d.origin[c]) +
+                                                 k * d.spacing[2] * normal[c]
+                                           : f.instance * normal[c];
+            s.values = std::move(d.frames[k]);
+            for (float& v : s.values) v = static_cast<float>(v * d.slope + d.intercept);
+            stack.slices.push_back(std::move(s));
         }
     }
+    if (!first.hasPosition && series.files.size() > 1)
+        notices.push_back(file +
+                          ": DICOM slices carry no ImagePositionPatient; stacked by instance "
+                          "number, 1 mm apart");
+    volume = stackToVolume(std::move(stack), file);
+    notices.insert(notices.end(), volume.notices.begin(), volume.notices.end());
+    volume.notices = std::move(notices);
 
-    // After Update the reader caches the position of the last slice it read: VTK's last.
-    const float* last = reader->GetImagePositionPatient();
-    const auto normal = sliceNormal(reader->GetImageOrientationPatient());
-    const double back = descending ? 0.0 : (volume.dims[2] - 1) * volume.spacing[2];
-    for (int a = 0; a < 3; ++a) volume.origin[a] = last[a] - back * normal[a];
+    // The type the values have after the rescale, as a viewer would call it.
+    if (anyFloat || !rescaleIntegral) {
+        volume.sourceType = ScalarType::Float32;
+    } else if (identity) {
+        volume.sourceType = bits <= 8    ? (anySigned ? ScalarType::Int8 : ScalarType::UInt8)
+                            : bits <= 16 ? (anySigned ? ScalarType::Int16 : ScalarType::UInt16)
+                                         : (anySigned ? ScalarType::Int32 : ScalarType::UInt32);
+    } else {
+        float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+        for (float v : volume.data) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        volume.sourceType = lo >= -32768 && hi <= 32767 ? ScalarType::Int16
+                            : lo >= 0 && hi <= 65535    ? ScalarType::UInt16
+                                                        : ScalarType::Int32;
+    }
     return volume;
 }
 

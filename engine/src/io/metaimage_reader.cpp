@@ -127,6 +127,20 @@ Volume readMetaImage(const fs::path& path) {
         numbers(field({"elementspacing", "elementsize"}).value_or(""), file, "ElementSpacing");
     const auto origin =
         numbers(field({"offset", "origin", "position"}).value_or(""), file, "Offset");
+    // TransformMatrix (ITK: the direction of each axis in turn, LPS).
+    const auto matrix = numbers(field({"transformmatrix", "rotation", "orientation"}).value_or(""),
+                                file, "TransformMatrix");
+    if (matrix.size() == 9 && sizes.size() == 3) {
+        volume.orientationKnown = true;
+        for (int a = 0; a < 3; ++a) {
+            double norm2 = 0.0;
+            for (int c = 0; c < 3; ++c) norm2 += matrix[3 * a + c] * matrix[3 * a + c];
+            if (!(norm2 > 0.0) || !std::isfinite(norm2)) volume.orientationKnown = false;
+            for (int c = 0; c < 3 && norm2 > 0.0; ++c)
+                volume.axes[a][c] = matrix[3 * a + c] / std::sqrt(norm2);
+        }
+        if (!volume.orientationKnown) volume.axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    }
     for (std::size_t a = 0; a < 3; ++a) {
         volume.dims[a] = a < sizes.size() ? static_cast<int>(sizes[a]) : 1;
         if (a < spacing.size()) volume.spacing[a] = spacing[a];

@@ -19,16 +19,28 @@ namespace tfs::io_detail {
 
 namespace {
 
-// The volume is axis-aligned, so only a pure translation of the sform/qform can become its
-// origin; a rotated or flipped frame keeps VTK's origin.
-bool translationOnly(vtkMatrix4x4* m, const std::array<double, 3>& spacing) {
+// The sform/qform (VTK's matrices map index x spacing to RAS mm) as the patient frame in LPS:
+// axes from its columns, origin from its translation. False when the matrix is degenerate.
+bool toPatientFrame(vtkMatrix4x4* m, Volume& volume) {
     if (!m) return false;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            const double expected = r == c ? 1.0 : 0.0;
-            if (std::abs(m->GetElement(r, c) - expected) > 1e-6 * std::max(1.0, spacing[c]))
-                return false;
-        }
+    std::array<std::array<double, 3>, 3> axes{};
+    std::array<double, 3> origin{};
+    static constexpr double kToLps[3] = {-1.0, -1.0, 1.0};
+    for (int a = 0; a < 3; ++a) {
+        double norm2 = 0.0;
+        for (int r = 0; r < 3; ++r) norm2 += m->GetElement(r, a) * m->GetElement(r, a);
+        if (!(norm2 > 1e-12) || !std::isfinite(norm2)) return false;
+        for (int r = 0; r < 3; ++r) axes[a][r] = kToLps[r] * m->GetElement(r, a) / std::sqrt(norm2);
+    }
+    for (int r = 0; r < 3; ++r) {
+        double o = m->GetElement(r, 3);
+        for (int a = 0; a < 3; ++a) o += m->GetElement(r, a) * volume.origin[a];
+        origin[r] = kToLps[r] * o;
+        if (!std::isfinite(origin[r])) return false;
+    }
+    volume.axes = axes;
+    volume.origin = origin;
+    volume.orientationKnown = true;
     return true;
 }
 
@@ -142,8 +154,7 @@ Volume readNifti(const std::filesystem::path& path) {
 
     vtkMatrix4x4* frame =
         reader->GetSFormMatrix() ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
-    if (translationOnly(frame, volume.spacing))
-        for (int a = 0; a < 3; ++a) volume.origin[a] += frame->GetElement(a, 3);
+    toPatientFrame(frame, volume);
     return volume;
 }
 

@@ -250,6 +250,9 @@ NrrdHeader parseNrrdHeader(const fs::path& path) {
             double norm2 = 0.0;
             for (double c : *directions[a]) norm2 += c * c;
             header.spacing[spatial] = std::sqrt(norm2);
+            if (norm2 > 0 && directions[a]->size() == 3)
+                for (int c = 0; c < 3; ++c)
+                    header.axes[spatial][c] = (*directions[a])[c] / header.spacing[spatial];
         } else if (a < static_cast<long long>(spacingWords.size())) {
             const double s = number(spacingWords[a], file, "spacings");
             if (std::isfinite(s)) header.spacing[spatial] = std::abs(s);
@@ -260,6 +263,24 @@ NrrdHeader parseNrrdHeader(const fs::path& path) {
         const auto v = vectors(*origin, file, "space origin");
         if (v.size() == 1 && v[0])
             for (std::size_t i = 0; i < 3 && i < v[0]->size(); ++i) header.origin[i] = (*v[0])[i];
+    }
+    // An anatomical space: flip what it measures towards right or anterior into LPS.
+    const std::string space = lowerCase(field({"space"}).value_or(""));
+    std::array<double, 3> sign{1, 1, 1};
+    bool anatomical = true;
+    if (space == "left-posterior-superior" || space == "lps" || space == "3d-left-handed")
+        sign = {1, 1, 1};
+    else if (space == "right-anterior-superior" || space == "ras" || space == "3d-right-handed")
+        sign = {-1, -1, 1};
+    else if (space == "left-anterior-superior" || space == "las")
+        sign = {1, -1, 1};
+    else
+        anatomical = false;
+    if (anatomical && !directions.empty()) {
+        header.orientationKnown = true;
+        for (auto& axis : header.axes)
+            for (int c = 0; c < 3; ++c) axis[c] *= sign[c];
+        for (int c = 0; c < 3; ++c) header.origin[c] *= sign[c];
     }
 
     const std::string encoding = lowerCase(field({"encoding"}).value_or("raw"));

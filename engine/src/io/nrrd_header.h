@@ -18,7 +18,11 @@ struct NrrdHeader {
     bool bigEndian = false;
     NrrdEncoding encoding = NrrdEncoding::Raw;
     std::array<double, 3> spacing{1.0, 1.0, 1.0};
-    std::array<double, 3> origin{0.0, 0.0, 0.0};
+    std::array<double, 3> origin{0.0, 0.0, 0.0};  ///< LPS when orientationKnown
+    /// Unit direction of each spatial axis in LPS, from `space directions` in an anatomical
+    /// `space` (LPS, RAS, LAS and their 3D-*-handed names); identity otherwise.
+    std::array<std::array<double, 3>, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    bool orientationKnown = false;
     std::filesystem::path dataFile;  ///< the header file itself when the data is attached
     std::uintmax_t dataOffset = 0;   ///< where the data starts in dataFile (after the header)
     long long byteSkip = 0;          ///< -1: raw data is the last bytes of the file

@@ -60,6 +60,8 @@ Volume readNrrd(const fs::path& path) {
     volume.dims = header.dims;
     volume.spacing = header.spacing;
     volume.origin = header.origin;
+    volume.axes = header.axes;
+    volume.orientationKnown = header.orientationKnown;
     volume.sourceType = header.type;
     volume.source = file;
     if (header.dataFile == path) {

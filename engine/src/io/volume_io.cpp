@@ -6,6 +6,7 @@
 #include "raw_data.h"
 #include "readers.h"
 #include "tfs/core/error.h"
+#include "tfs/io/dicom.h"
 
 namespace tfs {
 
@@ -15,6 +16,13 @@ namespace {
 
 bool endsWith(std::string_view text, std::string_view suffix) {
     return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+}
+
+bool knownExtension(const fs::path& path) {
+    const std::string name = io_detail::lowerCase(path.filename().string());
+    for (const char* ext : {".nrrd", ".nhdr", ".mhd", ".mha", ".nii", ".nii.gz", ".vti"})
+        if (endsWith(name, ext)) return true;
+    return false;
 }
 
 Volume readByExtension(const fs::path& path) {
@@ -35,6 +43,13 @@ Volume readByExtension(const fs::path& path) {
 }  // namespace
 
 Volume loadVolume(const fs::path& path, const std::optional<RawLayout>& raw) {
+    LoadOptions options;
+    options.raw = raw;
+    return loadVolume(path, options);
+}
+
+Volume loadVolume(const fs::path& path, const LoadOptions& options) {
+    const auto& raw = options.raw;
     const std::string file = io_detail::displayName(path);
     std::error_code ec;
     const auto status = fs::status(path, ec);
@@ -43,8 +58,8 @@ Volume loadVolume(const fs::path& path, const std::optional<RawLayout>& raw) {
     try {
         if (raw)
             volume = io_detail::readRaw(path, *raw);
-        else if (fs::is_directory(status))
-            volume = io_detail::readDicomSeries(path);
+        else if (fs::is_directory(status) || (!knownExtension(path) && isDicomPath(path)))
+            volume = io_detail::readDicomSeries(path, options.series);
         else
             volume = readByExtension(path);
     } catch (const std::bad_alloc&) {
@@ -52,6 +67,7 @@ Volume loadVolume(const fs::path& path, const std::optional<RawLayout>& raw) {
         throw InputError(file, "not enough memory for the volume its header describes");
     }
     volume.source = file;
+    makeRightHanded(volume);
     validate(volume);
     return volume;
 }

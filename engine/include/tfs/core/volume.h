@@ -26,6 +26,15 @@ struct Volume {
     ScalarType sourceType = ScalarType::Float32;   ///< type in the file it was read from
     std::vector<float> data;                       ///< x fastest, then y, then z
     std::string source;                            ///< file or folder it was read from
+    /// The patient-frame direction of each voxel axis (unit vectors in DICOM's LPS: +x towards
+    /// the patient's left, +y posterior, +z superior): axes[a] is where axis a points. Always a
+    /// right-handed frame (readers flip the slice order of a left-handed one).
+    std::array<std::array<double, 3>, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    /// False when the file carries no patient frame (axes then stay the identity, a guess).
+    bool orientationKnown = false;
+    /// One-line notices from reading, for the user (series chosen, slices resampled ...).
+    /// Never patient data.
+    std::vector<std::string> notices;
 
     [[nodiscard]] std::size_t voxelCount() const {
         return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
@@ -43,6 +52,10 @@ struct Volume {
 /// Minimum and maximum voxel value. Throws InputError (naming volume.source) when the volume is
 /// empty or holds NaN or infinite values.
 std::array<float, 2> valueRange(const Volume& volume);
+
+/// Makes a left-handed `axes` frame right-handed by reversing the slice order (data, origin and
+/// axes[2]), so that renders are never mirrored images of the patient. No-op otherwise.
+void makeRightHanded(Volume& volume);
 
 /// Checks dims > 0, data size = voxel count, spacing finite and in [1e-9, 1e9] mm, origin
 /// finite, values finite.
