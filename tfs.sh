@@ -79,9 +79,23 @@ endian: little
 encoding: raw
 data file: ct-head.raw
 NHDR
+    # The same voxels with their patient frame: InVesalius stores DICOM's rows flipped, so the
+    # axes point left, anterior, superior (the standard views need it; the file above has none).
+    cat >"$data/ct-head-oriented.nhdr" <<'NHDR'
+NRRD0004
+# CT head "ProMED CT 0051" (Cranium.inv3) with its patient frame: voxel axes left, anterior, superior
+type: int16
+dimension: 3
+sizes: 256 256 108
+space: left-anterior-superior
+space directions: (0.95703125,0,0) (0,0.95703125,0) (0,0,1.5)
+endian: little
+encoding: raw
+data file: ct-head.raw
+NHDR
     ln -sf /usr/share/mricron/templates/ch2.nii.gz "$data/mri-head.nii.gz"
     ln -sf /usr/share/mricron/templates/ch2bet.nii.gz "$data/mri-brain.nii.gz"  # skull-stripped
-    log "sample data in $data (ct-head.nhdr, mri-head.nii.gz, mri-brain.nii.gz)"
+    log "sample data in $data (ct-head.nhdr, ct-head-oriented.nhdr, mri-head.nii.gz, mri-brain.nii.gz)"
 }
 
 demo() {

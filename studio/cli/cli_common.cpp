@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <cstdio>
 #include <sstream>
 #include <vector>
 
@@ -58,10 +59,36 @@ std::optional<RawLayout> RawOptions::layout() const {
     return l;
 }
 
+void VolumeOptions::add(CLI::App& app) {
+    raw.add(app);
+    app.add_option("--series", series,
+                   "DICOM: the series to read, its UID or number in `info` (default the largest)");
+}
+
+Volume VolumeOptions::load(const std::string& path) const {
+    LoadOptions options;
+    options.raw = raw.layout();
+    options.series = series;
+    Volume volume = loadVolume(path, options);
+    printNotices(volume);
+    return volume;
+}
+
+void printNotices(const std::vector<std::string>& notices) {
+    for (const auto& n : notices) std::fprintf(stderr, "tfstudio-cli: note: %s\n", n.c_str());
+}
+
+void printNotices(const Volume& volume) { printNotices(volume.notices); }
+
 void CameraOptions::add(CLI::App& app) {
-    app.add_option("--azimuth", camera.azimuth, "Degrees about the view-up axis (VTK convention)");
-    app.add_option("--elevation", camera.elevation, "Degrees about the camera's right axis");
-    app.add_option("--roll", camera.roll, "Degrees about the view direction");
+    angles_.push_back(app.add_option("--azimuth", camera.azimuth,
+                                     "Degrees about the view-up axis (VTK convention)"));
+    angles_.push_back(
+        app.add_option("--elevation", camera.elevation, "Degrees about the camera's right axis"));
+    angles_.push_back(app.add_option("--roll", camera.roll, "Degrees about the view direction"));
+    app.add_option("--view", view,
+                   "A standard view from the patient frame: anterior, posterior, left, right, "
+                   "superior or inferior (head up; overrides the angles)");
     app.add_option("--zoom", camera.zoom, "Magnification; 1 fits the volume");
     app.add_flag("--perspective", perspective, "Perspective instead of orthographic projection");
     app.add_option("--view-angle", camera.viewAngle, "Perspective view angle in degrees");
@@ -71,6 +98,21 @@ Camera CameraOptions::get() const {
     Camera c = camera;
     c.projection = perspective ? Projection::Perspective : Projection::Orthographic;
     return c;
+}
+
+void CameraOptions::check() const {
+    if (!view.empty()) flagged("--view", [&] { (void)parseNamedView(view); });
+}
+
+Camera CameraOptions::get(const Volume& volume) const {
+    check();
+    const Camera base = get();
+    bool anglesGiven = false;
+    for (const CLI::Option* o : angles_) anglesGiven = anglesGiven || o->count() > 0;
+    if (view.empty() && (anglesGiven || !volume.orientationKnown)) return base;
+    if (const std::string notice = viewFrameNotice(volume); !notice.empty())
+        std::fprintf(stderr, "tfstudio-cli: note: %s\n", notice.c_str());
+    return viewCamera(volume, view.empty() ? NamedView::Anterior : parseNamedView(view), base);
 }
 
 std::pair<int, int> parseSize(const std::string& text) {

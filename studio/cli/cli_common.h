@@ -3,10 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tfs/core/camera.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/core/views.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/render/renderer.h"
 
@@ -21,11 +23,37 @@ struct RawOptions {
     [[nodiscard]] std::optional<RawLayout> layout() const;
 };
 
+/// Volume flags beyond the path: raw layout and the DICOM series.
+struct VolumeOptions {
+    RawOptions raw;
+    std::string series;
+    void add(CLI::App& app);
+    /// Loads the volume and prints its notices (series chosen, resampling) to stderr, one line
+    /// each. Throws InputError as loadVolume does, and for malformed raw flags.
+    [[nodiscard]] Volume load(const std::string& path) const;
+};
+
+/// Prints each notice to stderr as "tfstudio-cli: note: ...". Do not throw.
+void printNotices(const std::vector<std::string>& notices);
+void printNotices(const Volume& volume);
+
 struct CameraOptions {
     Camera camera;
     bool perspective = false;
+    std::string view;  ///< a named view (anterior, ...), empty for the angles
     void add(CLI::App& app);
+    /// The camera of the flags alone (angles; a named view needs the volume). Does not throw.
     [[nodiscard]] Camera get() const;
+    /// The camera for `volume`: the named view of --view, else the angles given; with neither,
+    /// the anterior view when the volume has a patient frame, VTK's default otherwise. A view
+    /// of a volume without a frame prints the fallback notice to stderr.
+    /// Throws InputError for an unknown view name.
+    [[nodiscard]] Camera get(const Volume& volume) const;
+    /// Throws InputError for an unknown --view name (call before loading anything).
+    void check() const;
+
+  private:
+    std::vector<CLI::Option*> angles_;
 };
 
 /// Parses "256" (square) or "WxH". Throws InputError.

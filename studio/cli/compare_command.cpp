@@ -25,6 +25,7 @@ struct CompareArgs {
 
 void run(const CompareArgs& a) {
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;

@@ -57,7 +57,9 @@ void run(const EditArgs& a) {
     if (!a.metric.empty()) req.metric = a.metric;
     if (!a.optimizer.empty()) req.optimizer = a.optimizer;
 
-    const PreparedVolume volume(loadVolume(spec.volume));
+    const Volume loaded = loadVolume(spec.volume);
+    printNotices(loaded);
+    const PreparedVolume volume(loaded);
     const std::filesystem::path out = a.outDir;
     prepareOutDir(out);
     // On a terminal the progress line updates in place; in a log, one line every 10 generations.

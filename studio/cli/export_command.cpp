@@ -89,6 +89,7 @@ void run(ExportArgs& a) {
     }
 
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     timeline::Animation& animation = run.animation;
     // The project's fps times the animation (an in-between shows for one period of it); --fps

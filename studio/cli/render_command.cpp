@@ -16,7 +16,7 @@ struct RenderArgs {
     bool cached = false, noShading = false;
     double samples = 2.0;
     int threads = 0;
-    RawOptions raw;
+    VolumeOptions volumeOptions;
     CameraOptions camera;
 };
 
@@ -29,11 +29,12 @@ void run(const RenderArgs& a) {
     settings.threads = a.threads;
     settings.background = parseColor(a.background);
     settings.shading.enabled = !a.noShading;
-    const Camera camera = a.camera.get();
+    a.camera.check();
     // Read everything and check the output folder before the (long) render.
     const TransferFunction tf = loadTransferFunction(a.tf);
     checkWritable(a.output);
-    const Volume volume = loadVolume(a.volume, a.raw.layout());
+    const Volume volume = a.volumeOptions.load(a.volume);
+    const Camera camera = a.camera.get(volume);
     const auto start = std::chrono::steady_clock::now();
     const PreparedVolume prepared(volume);
     Image image;
@@ -65,7 +66,7 @@ void addRenderCommand(CLI::App& app) {
                   "Use the cached fast path (same image within tolerance)");
     sub->add_flag("--no-shading", args->noShading, "Turn gradient shading off");
     args->camera.add(*sub);
-    args->raw.add(*sub);
+    args->volumeOptions.add(*sub);
     sub->callback([args] { run(*args); });
 }
 

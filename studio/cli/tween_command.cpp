@@ -21,6 +21,7 @@ struct TweenArgs {
 
 void run(const TweenArgs& a) {
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;

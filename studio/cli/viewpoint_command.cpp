@@ -19,7 +19,7 @@ struct ViewpointArgs {
     int show = 5;
     double zoom = 1.0, samples = 2.0;
     bool json = false;
-    RawOptions raw;
+    VolumeOptions volumeOptions;
 };
 
 /// "MASK.png@azimuth,elevation" -> a feature selected in that view (zoom as --zoom).
@@ -54,7 +54,7 @@ void run(const ViewpointArgs& a) {
     const TransferFunction tf = loadTransferFunction(a.tf);
     std::vector<SelectedFeature> features;
     for (const auto& f : a.features) features.push_back(parseFeature(f, a.zoom));
-    const Volume volume = loadVolume(a.volume, a.raw.layout());
+    const Volume volume = a.volumeOptions.load(a.volume);
     const auto since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
@@ -125,7 +125,7 @@ void addViewpointCommand(CLI::App& app) {
     sub->add_option("--samples-per-voxel", a->samples, "Ray samples per voxel for the sheet");
     sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
     sub->add_flag("--json", a->json, "Machine-readable output (every candidate, ranked)");
-    a->raw.add(*sub);
+    a->volumeOptions.add(*sub);
     sub->callback([a] { run(*a); });
 }
 

@@ -255,7 +255,7 @@ TEST(GdcmSeriesErrors, BadSeriesAreOneLine) {
     test::writeDicomSeries(root / "cutj2k", spec, test::centredCtField());
     const auto cutj = root / "cutj2k" / "slice-001.dcm";
     std::filesystem::resize_file(cutj, std::filesystem::file_size(cutj) / 2);
-    test::expectInputError(root / "cutj2k", "slice-001.dcm: GDCM cannot");
+    test::expectInputError(root / "cutj2k", "slice-001.dcm: DICOM file is truncated");
 }
 
 }  // namespace

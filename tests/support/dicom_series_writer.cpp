@@ -5,6 +5,7 @@
 #include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageWriter.h>
 #include <gdcmReader.h>
+#include <gdcmTrace.h>
 #include <gdcmWriter.h>
 
 #include <algorithm>
@@ -55,6 +56,8 @@ void put(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, gdcm::VR
 
 void writeDicomSeries(const std::filesystem::path& dir, const DicomSeriesSpec& spec,
                       const Field& field) {
+    gdcm::Trace::SetWarning(false);
+    gdcm::Trace::SetError(false);
     std::filesystem::create_directories(dir);
     const double t = spec.tiltDegrees * std::numbers::pi / 180.0;
     const std::array<double, 3> row{1, 0, 0}, column{0, std::cos(t), std::sin(t)};

@@ -171,8 +171,11 @@ LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choice
     (void)runOptions(choices, {});  // flags first: a typo must not cost a volume load
     Animation animation = loadProject(project);
     const Volume loaded = loadVolume(animation.volume);
+    std::vector<std::string> notices = loaded.notices;
+    if (const std::string n = resolveNamedViews(animation, loaded); !n.empty())
+        notices.push_back(n);
     LoadedRun run{std::move(animation), PreparedVolume(loaded),
-                  runOptions(choices, volumeKey(loaded))};
+                  runOptions(choices, volumeKey(loaded)), std::move(notices)};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
     return run;
 }

@@ -108,9 +108,18 @@ void validate(const Animation& a, const std::string& what) {
 
 namespace {
 
-Camera parseCamera(const json& j, const std::string& what, const std::string& field) {
+Camera parseCamera(const json& j, const std::string& what, const std::string& field,
+                   std::optional<NamedView>& view) {
     if (!j.is_object()) throw InputError(what, field + ": must be an object");
     Camera c;
+    if (j.contains("view")) {
+        if (!j["view"].is_string()) throw InputError(what, field + ".view: must be a view name");
+        try {
+            view = parseNamedView(j["view"].get<std::string>());
+        } catch (const InputError& e) {
+            throw InputError(what, field + ".view: " + e.what());
+        }
+    }
     c.azimuth = j.value("azimuth", 0.0);
     c.elevation = j.value("elevation", 0.0);
     c.roll = j.value("roll", 0.0);
@@ -122,8 +131,9 @@ Camera parseCamera(const json& j, const std::string& what, const std::string& fi
     return c;
 }
 
-json cameraJson(const Camera& c) {
+json cameraJson(const Camera& c, const std::optional<NamedView>& view) {
     json j{{"azimuth", c.azimuth}, {"elevation", c.elevation}, {"roll", c.roll}, {"zoom", c.zoom}};
+    if (view) j = {{"view", toString(*view)}, {"zoom", c.zoom}};
     if (c.projection == Projection::Perspective) {
         j["projection"] = "perspective";
         j["view_angle"] = c.viewAngle;
@@ -167,11 +177,26 @@ Keyframe parseKeyframe(const json& j, const std::filesystem::path& folder, const
     else if (role != "context")
         throw InputError(what, field + ".role: '" + role + "' (expected focus or context)");
     kf.label = j.value("label", kf.tfPath.empty() ? std::string() : kf.tfPath.stem().string());
-    if (j.contains("camera")) kf.camera = parseCamera(j["camera"], what, field + ".camera");
+    if (j.contains("camera"))
+        kf.camera = parseCamera(j["camera"], what, field + ".camera", kf.view);
     return kf;
 }
 
 }  // namespace
+
+std::string resolveNamedViews(Animation& animation, const Volume& volume) {
+    bool used = false;
+    if (animation.view) {
+        animation.camera = viewCamera(volume, *animation.view, animation.camera);
+        used = true;
+    }
+    for (Keyframe& kf : animation.keyframes)
+        if (kf.view && kf.camera) {
+            kf.camera = viewCamera(volume, *kf.view, *kf.camera);
+            used = true;
+        }
+    return used ? viewFrameNotice(volume) : std::string();
+}
 
 Animation parseProject(const std::string& text, const std::filesystem::path& folder,
                        const std::string& what) {
@@ -192,7 +217,7 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
         if (!j.contains("volume") || !j["volume"].is_string())
             throw InputError(what, "volume: a file name is required");
         a.volume = resolve(folder, j["volume"].get<std::string>());
-        if (j.contains("camera")) a.camera = parseCamera(j["camera"], what, "camera");
+        if (j.contains("camera")) a.camera = parseCamera(j["camera"], what, "camera", a.view);
         if (j.contains("size")) {
             const json& s = j["size"];
             if (s.is_number_integer())
@@ -254,7 +279,7 @@ Animation loadProject(const std::filesystem::path& path) {
 std::string serializeProject(const Animation& a, const std::filesystem::path& folder) {
     json j{{"version", kProjectVersion},
            {"volume", relativeTo(a.volume, folder)},
-           {"camera", cameraJson(a.camera)},
+           {"camera", cameraJson(a.camera, a.view)},
            {"size", json::array({a.width, a.height})},
            {"fps", a.fps}};
     json keyframes = json::array();
@@ -262,7 +287,7 @@ std::string serializeProject(const Animation& a, const std::filesystem::path& fo
         json k{{"hold", kf.hold}, {"role", toString(kf.role)}, {"label", kf.label}};
         k["tf"] = kf.tfPath.empty() ? json::parse(serializeTransferFunction(kf.tf))
                                     : json(relativeTo(kf.tfPath, folder));
-        if (kf.camera) k["camera"] = cameraJson(*kf.camera);
+        if (kf.camera) k["camera"] = cameraJson(*kf.camera, kf.view);
         keyframes.push_back(k);
     }
     j["keyframes"] = keyframes;

@@ -64,4 +64,31 @@ void checkDicomPixelData(const std::filesystem::path& file, std::size_t expected
     }
 }
 
+void checkEncapsulatedPixelData(const std::filesystem::path& file, const std::string& folder) {
+    std::ifstream in(file, std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                           std::istreambuf_iterator<char>());
+    const std::string name = file.filename().string();
+    // (7FE0,0010) OB, undefined length, then items (FFFE,E000) and the delimiter (FFFE,E0DD).
+    static constexpr std::array<unsigned char, 12> kHeader = {0xE0, 0x7F, 0x10, 0x00, 'O',  'B',
+                                                              0,    0,    0xFF, 0xFF, 0xFF, 0xFF};
+    const auto it = std::search(bytes.begin(), bytes.end(), kHeader.begin(), kHeader.end());
+    if (it == bytes.end()) return;
+    std::size_t pos = static_cast<std::size_t>(it - bytes.begin()) + kHeader.size();
+    while (pos + 8 <= bytes.size()) {
+        const unsigned char* p = bytes.data() + pos;
+        const bool item = p[0] == 0xFE && p[1] == 0xFF && p[2] == 0x00 && p[3] == 0xE0;
+        const bool end = p[0] == 0xFE && p[1] == 0xFF && p[2] == 0xDD && p[3] == 0xE0;
+        if (end) return;
+        if (!item)
+            throw InputError(folder, name +
+                                         ": DICOM compressed pixel data is corrupt (no item "
+                                         "where a fragment should start)");
+        pos += 8 + static_cast<std::size_t>(le32(p + 4));
+    }
+    throw InputError(folder, name +
+                                 ": DICOM file is truncated (its compressed pixel data ends "
+                                 "before the last fragment)");
+}
+
 }  // namespace tfs::io_detail

@@ -14,4 +14,11 @@ namespace tfs::io_detail {
 void checkDicomPixelData(const std::filesystem::path& file, std::size_t expectedBytes,
                          const std::string& folder);
 
+/// For a compressed (encapsulated) transfer syntax: walks the PixelData fragments of `file` and
+/// checks that all of them and the closing delimiter lie within the file (a JPEG decoder fed a
+/// cut-off stream may return a partial image without complaint). Throws InputError naming
+/// `folder` and the file when they do not. Files where no encapsulated PixelData element can be
+/// located pass unchecked.
+void checkEncapsulatedPixelData(const std::filesystem::path& file, const std::string& folder);
+
 }  // namespace tfs::io_detail

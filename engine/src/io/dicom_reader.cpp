@@ -76,6 +76,10 @@ Decoded decode(const DicomFile& f, const std::string& folder) {
     if (uncompressed && f.bitsAllocated >= 8)
         checkDicomPixelData(
             f.path, std::size_t(f.rows) * f.columns * (f.bitsAllocated / 8) * f.frames, folder);
+    const bool encapsulated = !uncompressed && ts != gdcm::TransferSyntax::ExplicitVRBigEndian &&
+                              ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian &&
+                              ts != gdcm::TransferSyntax::ImplicitVRBigEndianPrivateGE;
+    if (encapsulated) checkEncapsulatedPixelData(f.path, folder);
     gdcm::ImageReader reader;
     reader.SetFileName(f.path.c_str());
     bool read = false;

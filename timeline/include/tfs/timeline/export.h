@@ -56,6 +56,7 @@ struct LoadedRun {
     Animation animation;
     PreparedVolume volume;
     SequenceOptions options;
+    std::vector<std::string> notices;  ///< one line each, from reading the volume and views
 };
 LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choices);
 

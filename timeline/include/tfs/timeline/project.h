@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tfs/core/camera.h"
+#include "tfs/core/views.h"
 #include "tfs/tf/transfer_function.h"
 
 namespace tfs::timeline {
@@ -34,7 +35,10 @@ struct Keyframe {
     TransferFunction tf;
     std::filesystem::path tfPath;  ///< where tf came from; empty = written inline
     std::optional<Camera> camera;  ///< empty = the animation's camera
-    double hold = 0.0;             ///< seconds the keyframe stays on screen beyond one frame
+    /// A named view (`"camera": {"view": "anterior", ...}`): the camera's angles come from the
+    /// volume's patient frame, set by resolveNamedViews once the volume is loaded.
+    std::optional<NamedView> view;
+    double hold = 0.0;  ///< seconds the keyframe stays on screen beyond one frame
     Role role = Role::Context;
     std::string label;
 };
@@ -63,6 +67,7 @@ struct Fisheye {
 struct Animation {
     std::filesystem::path volume;  ///< absolute once loaded
     Camera camera;
+    std::optional<NamedView> view;  ///< the camera as a named view (see Keyframe::view)
     int width = 256, height = 256;
     double fps = 30.0;
     std::vector<Keyframe> keyframes;
@@ -71,9 +76,15 @@ struct Animation {
     std::optional<Fisheye> fisheye;
 };
 
+/// Sets the angles of every camera given as a named view from `volume`'s patient frame
+/// (zoom and projection as written). Returns the fallback notice when a view was resolved on a
+/// volume without a frame (empty otherwise). Does not throw.
+std::string resolveNamedViews(Animation& animation, const Volume& volume);
+
 /// Checks the structure: >= 2 keyframes, one segment per pair, frames in [1, kMaxSegmentFrames],
-/// fps in [1, 240], holds in [0, 3600] s, positive size, lod runs of successive in-range indices with one vote each in [0, 1] and no
-/// overlap, fisheye focus in range and distortion >= 0. Throws InputError "<what>: <field>: ...".
+/// fps in [1, 240], holds in [0, 3600] s, positive size, lod runs of successive in-range indices
+/// with one vote each in [0, 1] and no overlap, fisheye focus in range and distortion >= 0. Throws
+/// InputError "<what>: <field>: ...".
 void validate(const Animation& animation, const std::string& what);
 
 /// Reads a project. Relative paths (volume, TF files) are resolved against the project's folder;

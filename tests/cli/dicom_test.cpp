@@ -1,0 +1,148 @@
+// DICOM in the command line tool: series written with GDCM from the sample CT, with patient
+// tags holding a known name. No output (images, videos, TFs, reports, projects, logs) carries
+// any of them; bad series are one line, exit 2, nothing written.
+#include <algorithm>
+
+#include "cli_harness.h"
+#include "dicom_series_writer.h"
+
+namespace tfs::test {
+namespace {
+
+class DicomCli : public CliTest {
+  protected:
+    fs::path series(const std::string& name, int slices = 8) {
+        DicomSeriesSpec spec;
+        spec.depths.clear();
+        for (int k = 0; k < slices; ++k) spec.depths.push_back(4.0 * k);
+        spec.origin = {-48.0, -40.0, -16.0};
+        spec.syntax = DicomSyntax::JpegLossless;
+        writeDicomSeries(dir_ / name, spec, centredCtField());
+        return dir_ / name;
+    }
+    const std::vector<std::string> phi_ = {"Testperson", "Jane", "TFS-PHI-0001", "19700101",
+                                           "ACC-PHI-0001"};
+
+    /// Every file under `root` (except the DICOM input) and both logs, scanned for each field.
+    void expectNoPhi(const fs::path& root, const fs::path& input, const RunResult& r) {
+        int scanned = 0;
+        for (const auto& e : fs::recursive_directory_iterator(root)) {
+            if (!e.is_regular_file()) continue;
+            const auto rel = fs::relative(e.path(), input);
+            if (!rel.empty() && *rel.begin() != "..") continue;  // the input series itself
+            const std::string bytes = readText(e.path());
+            for (const auto& f : phi_)
+                EXPECT_EQ(bytes.find(f), std::string::npos) << f << " in " << e.path();
+            ++scanned;
+        }
+        EXPECT_GT(scanned, 0);
+        for (const auto& f : phi_) {
+            EXPECT_EQ(r.out.find(f), std::string::npos) << f << " on stdout";
+            EXPECT_EQ(r.err.find(f), std::string::npos) << f << " on stderr";
+        }
+    }
+};
+
+TEST_F(DicomCli, NoPatientDataInAnyOutputOrLog) {
+    const fs::path input = series("ct");
+    const fs::path skinPath = sourceDir() / "samples/tf/ct-skin.json";
+    const fs::path bonePath = sourceDir() / "samples/tf/ct-bone.json";
+    const std::string skin = quote(skinPath), bone = quote(bonePath);
+    // As JSON strings, for the spec and the project.
+    const std::string skinJson = "\"" + skinPath.string() + "\"";
+    const std::string boneJson = "\"" + bonePath.string() + "\"";
+    fs::create_directories(dir_ / "out");
+
+    RunResult r = run("render " + quote(input) + " --tf " + skin + " --size 48 -o " +
+                      quote(dir_ / "out" / "ct.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+
+    r = run("info " + quote(input) + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+
+    writeText(dir_ / "spec.json", R"({"volume": "ct", "size": 32,
+        "operations": [{"op": "fuse", "sources": [{"tf": )" +
+                                      skinJson + R"(}, {"tf": )" + boneJson + R"(}]}],
+        "ga": {"population": 4, "max_generations": 2, "seed": 1}})");
+    r = run("edit " + quote(dir_ / "spec.json") + " -o " + quote(dir_ / "out" / "edit") +
+            " --final-size 32 -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+
+    writeText(dir_ / "project.json", R"({"version": 1, "volume": "ct", "size": [32, 32],
+        "camera": {"view": "anterior", "zoom": 1.2}, "fps": 10,
+        "keyframes": [{"tf": )" + skinJson +
+                                         R"(}, {"tf": )" + boneJson +
+                                         R"(, "camera": {"view": "left"}}],
+        "segments": [{"method": "linear", "frames": 3}]})");
+    r = run("export " + quote(dir_ / "project.json") + " -o " + quote(dir_ / "out" / "ct.mp4") +
+            " -q --preset ultrafast --captions");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "ct.mp4"));
+    expectNoPhi(dir_, input, r);
+    r = run("tween " + quote(dir_ / "project.json") + " -o " + quote(dir_ / "out" / "tween"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+
+    // Only on request.
+    r = run("info " + quote(input) + " --phi");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("Testperson^Jane"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ACC-PHI-0001"), std::string::npos) << r.out;
+}
+
+TEST_F(DicomCli, SeveralSeriesAreListedAndTheChoiceSaidInOneLine) {
+    const fs::path input = series("two", 6);
+    DicomSeriesSpec scout;
+    scout.seriesUid = "1.2.826.0.1.3680043.2.1125.70.9";
+    scout.seriesNumber = 2;
+    scout.description = "scout";
+    scout.depths = {0.0, 10.0};
+    scout.names = {"s0", "s1"};
+    writeDicomSeries(input, scout, centredCtField());
+    RunResult r = run("info " + quote(input));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("series    2 in the folder"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(scout.seriesUid + "  CT  2 slices  48x40  scout"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("reading the largest, number 1 (CT, 6 slices"), std::string::npos)
+        << r.err;
+    r = run("info " + quote(input) + " --series 2 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"dims\": [\n    48,\n    40,\n    2"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "");
+    const fs::path png = dir_ / "x.png";
+    expectBadInput(run("render " + quote(input) + " --series 7 --tf " +
+                       quote(sourceDir() / "samples/tf/ct-skin.json") + " -o " + quote(png)),
+                   "no DICOM series '7'", png);
+}
+
+TEST_F(DicomCli, BadSeriesAreOneLineExitTwoNothingWritten) {
+    const std::string tf = quote(sourceDir() / "samples/tf/ct-skin.json");
+    const fs::path png = dir_ / "out.png";
+    fs::create_directories(dir_ / "empty");
+    writeText(dir_ / "empty" / "notes.txt", "not DICOM");
+    expectBadInput(run("render " + quote(dir_ / "empty") + " --tf " + tf + " -o " + quote(png)),
+                   "no readable DICOM", png);
+    const fs::path cut = series("cut", 4);
+    fs::resize_file(cut / "slice-002.dcm", fs::file_size(cut / "slice-002.dcm") / 2);
+    expectBadInput(run("render " + quote(cut) + " --tf " + tf + " -o " + quote(png)),
+                   "slice-002.dcm: DICOM file is truncated", png);
+    const fs::path mixed = series("mixed", 3);
+    DicomSeriesSpec small;
+    small.columns = 16;
+    small.depths = {20.0};
+    small.names = {"small.dcm"};
+    writeDicomSeries(mixed, small, centredCtField());
+    expectBadInput(run("render " + quote(mixed) + " --tf " + tf + " -o " + quote(png)),
+                   "small.dcm: DICOM image of 16x40 pixels in a series of 48x40", png);
+    const fs::path ok = series("ok", 3);
+    expectBadInput(run("render " + quote(ok) + " --tf " + tf + " --view frontal -o " + quote(png)),
+                   "--view: unknown view 'frontal'", png);
+}
+
+}  // namespace
+}  // namespace tfs::test
