@@ -82,5 +82,6 @@ void addExportCommand(CLI::App& app);
 void addSelectCommand(CLI::App& app);
 void addViewpointCommand(CLI::App& app);
 void addMetricCheckCommand(CLI::App& app);
+void addPresetCommand(CLI::App& app);
 
 }  // namespace tfs::cli

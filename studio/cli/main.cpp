@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
     tfs::cli::addMetricCheckCommand(app);
+    tfs::cli::addPresetCommand(app);
     // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.
     if (argc > 1 && argv[1][0] != '-') {
         try {
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
                       << "' (expected info, render, edit, similarity, select, viewpoint, tween, "
-                         "compare, export or metric-check; see "
+                         "compare, export, metric-check or preset; see "
                          "--help)\n";
             return 2;
         }

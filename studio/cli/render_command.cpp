@@ -1,4 +1,4 @@
-// `tfstudio-cli render VOLUME --tf TF.json [camera] [--size 256|WxH] -o OUT.png`.
+// `tfstudio-cli render VOLUME [--tf TF.json | --preset NAME] [camera] [--size 256|WxH] -o OUT.png`.
 #include <chrono>
 #include <cstdio>
 
@@ -6,13 +6,14 @@
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/render/ray_cache.h"
+#include "tfs/tf/presets.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs::cli {
 namespace {
 
 struct RenderArgs {
-    std::string volume, tf, output, size = "512", background = "0,0,0";
+    std::string volume, tf, preset, output, size = "512", background = "0,0,0";
     bool cached = false, noShading = false;
     double samples = 2.0;
     int threads = 0;
@@ -30,10 +31,18 @@ void run(const RenderArgs& a) {
     settings.background = parseColor(a.background);
     settings.shading.enabled = !a.noShading;
     a.camera.check();
+    if (!a.tf.empty() && !a.preset.empty()) throw InputError("give --tf or --preset, not both");
+    if (!a.preset.empty()) flagged("--preset", [&] { (void)makePreset(a.preset, Volume{}); });
     // Read everything and check the output folder before the (long) render.
-    const TransferFunction tf = loadTransferFunction(a.tf);
+    TransferFunction tf = a.tf.empty() ? TransferFunction{} : loadTransferFunction(a.tf);
     checkWritable(a.output);
     const Volume volume = a.volumeOptions.load(a.volume);
+    if (a.tf.empty()) {
+        const std::string name = a.preset.empty() ? defaultPresetName(volume) : a.preset;
+        if (a.preset.empty())
+            std::fprintf(stderr, "tfstudio-cli: note: no --tf given: preset %s\n", name.c_str());
+        tf = makePreset(name, volume);
+    }
     const Camera camera = a.camera.get(volume);
     const auto start = std::chrono::steady_clock::now();
     const PreparedVolume prepared(volume);
@@ -56,7 +65,11 @@ void addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* sub = app.add_subcommand("render", "Render a volume with a transfer function to PNG");
     sub->add_option("volume", args->volume, "Volume file or DICOM folder")->required();
-    sub->add_option("--tf", args->tf, "Transfer function (ParaView preset JSON)")->required();
+    sub->add_option("--tf", args->tf,
+                    "Transfer function (ParaView preset JSON); without it and --preset, the "
+                    "volume's default preset (ct-bone for CT, mr-skin otherwise)");
+    sub->add_option("--preset", args->preset,
+                    "A built-in preset instead of --tf (see `tfstudio-cli preset --list`)");
     sub->add_option("-o,--output", args->output, "Output PNG")->required();
     sub->add_option("--size", args->size, "Image size: N or WxH (default 512)");
     sub->add_option("--background", args->background, "Background r,g,b in 0..1 or #rrggbb");

@@ -265,6 +265,7 @@ Volume readDicomSeries(const fs::path& path, const std::string& selector) {
     volume = stackToVolume(std::move(stack), file);
     notices.insert(notices.end(), volume.notices.begin(), volume.notices.end());
     volume.notices = std::move(notices);
+    volume.modality = chosen.modality;
 
     // The type the values have after the rescale, as a viewer would call it.
     if (anyFloat || !rescaleIntegral) {

@@ -71,6 +71,25 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     bestView->setToolTip(
         tr("Turn the camera to the view that shows the selected features (or "
            "the whole target) best, by viewpoint entropy"));
+    // The standard views from the patient frame, and back to the default camera.
+    auto* views = new QHBoxLayout;
+    views->addWidget(new QLabel(tr("View"), this));
+    for (NamedView v : {NamedView::Anterior, NamedView::Posterior, NamedView::Left,
+                        NamedView::Right, NamedView::Superior, NamedView::Inferior}) {
+        const QString name = QString::fromLatin1(toString(v));
+        auto* b = new QPushButton(name.left(1).toUpper(), this);
+        b->setObjectName("view-" + name);
+        b->setToolTip(tr("%1 view (from the patient frame, head up)").arg(name));
+        b->setMaximumWidth(32);
+        connect(b, &QPushButton::clicked, this, [this, v] { model_->showNamedView(v); });
+        views->addWidget(b);
+    }
+    auto* reset = new QPushButton(tr("Reset"), this);
+    reset->setObjectName("view-reset");
+    reset->setToolTip(tr("The default view: anterior for a volume with a patient frame"));
+    connect(reset, &QPushButton::clicked, model_, &StudioModel::resetView);
+    views->addWidget(reset);
+    views->addStretch(1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(bestView);
     buttons->addWidget(run_);
@@ -80,6 +99,7 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     targetColumn->setContentsMargins(0, 0, 0, 0);
     targetColumn->addWidget(new QLabel(tr("<b>Target</b>: drag to orbit, wheel to zoom"), this));
     targetColumn->addWidget(viewport_, 1);
+    targetColumn->addLayout(views);
     targetColumn->addLayout(settings);
     targetColumn->addLayout(buttons);
     targetColumn->addWidget(progress_);

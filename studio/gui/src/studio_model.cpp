@@ -7,6 +7,7 @@
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
 #include "tfs/io/volume_io.h"
+#include "tfs/tf/presets.h"
 #include "tfs/tf/tf_io.h"
 #include "undo_commands.h"
 #include "worker_priority.h"
@@ -47,8 +48,22 @@ void StudioModel::openVolume(const QString& path) {
         }
         volume_ = outcome.volume;
         volumePath_ = path;
+        const Volume& v = volume_->volume;
+        // An oriented volume opens on its anterior view unless the camera was set already.
+        const bool untouched =
+            camera_.azimuth == 0.0 && camera_.elevation == 0.0 && camera_.roll == 0.0;
+        if (v.orientationKnown && untouched) camera_ = viewCamera(v, NamedView::Anterior, camera_);
         emit volumeChanged();
-        emit info(tr("Opened %1").arg(QFileInfo(path).fileName()));
+        emit cameraChanged();
+        // A volume opened with no TF shows its matching preset rather than a blank view.
+        // (Kept out of the history and replaced by the first source added.)
+        if (!target_) {
+            setTargetTf(makePreset(defaultPresetName(v), v));
+            presetTarget_ = true;
+        }
+        QString notices;
+        for (const auto& n : v.notices) notices += "; " + QString::fromStdString(n);
+        emit info(tr("Opened %1").arg(QFileInfo(path).fileName()) + notices);
     });
     watcher->setFuture(QtConcurrent::run([path]() -> LoadOutcome {
         lowerThreadPriority();
@@ -71,12 +86,29 @@ void StudioModel::setCamera(const Camera& camera) {
     emit cameraChanged();
 }
 
+void StudioModel::showNamedView(NamedView view) {
+    if (!volume_) return;
+    const Volume& v = volume_->volume;
+    setCamera(viewCamera(v, view, camera_));
+    if (const std::string n = viewFrameNotice(v); !n.empty()) emit info(QString::fromStdString(n));
+}
+
+void StudioModel::resetView() {
+    Camera c;
+    c.projection = camera_.projection;
+    c.viewAngle = camera_.viewAngle;
+    if (volume_ && volume_->volume.orientationKnown)
+        c = viewCamera(volume_->volume, NamedView::Anterior, c);
+    setCamera(c);
+}
+
 void StudioModel::setTargetTf(const TransferFunction& tf) {
     target_ = tf;
     emit targetChanged();
 }
 
 void StudioModel::changeTargetTf(const TransferFunction& tf, const QString& text) {
+    presetTarget_ = false;
     undo_.push(new SetTargetTfCommand(this, target_, tf, text));
     addHistory(tf, text);
 }
@@ -100,7 +132,8 @@ void StudioModel::addSource(const TransferFunction& tf, const QString& label) {
     slot.label = label;
     slot.tf = tf;
     sources_.push_back(std::move(slot));
-    if (!target_) setTargetTf(tf);
+    if (!target_ || presetTarget_) setTargetTf(tf);
+    presetTarget_ = false;
     addHistory(tf, label);
     emit sourcesChanged();
 }
@@ -175,6 +208,7 @@ void StudioModel::clearDocument() {
     sources_.clear();
     history_.clear();
     target_.reset();
+    presetTarget_ = false;
     emit sourcesChanged();
     emit historyChanged();
     emit targetChanged();

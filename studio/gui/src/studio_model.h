@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tfs/core/camera.h"
+#include "tfs/core/views.h"
 #include "tfs/edit/edit.h"
 #include "tfs/render/renderer.h"
 #include "tfs/tf/transfer_function.h"
@@ -64,6 +65,12 @@ class StudioModel : public QObject {
 
     [[nodiscard]] const Camera& camera() const { return camera_; }
     void setCamera(const Camera& camera);
+    /// The camera showing the open volume from the named side of the patient (from its patient
+    /// frame; the volume axes taken as L, P, S without one), keeping the zoom. No volume: no-op.
+    void showNamedView(NamedView view);
+    /// Back to the volume's default camera: anterior for a volume with a patient frame, VTK's
+    /// default otherwise; zoom 1.
+    void resetView();
 
     [[nodiscard]] const std::optional<TransferFunction>& targetTf() const { return target_; }
     /// Sets the target without undo (the undo commands call it). Adds nothing to history.
@@ -122,6 +129,7 @@ class StudioModel : public QObject {
     QString volumePath_;
     bool loading_ = false;
     Camera camera_;
+    bool presetTarget_ = false;  ///< the target is the preset applied on opening a volume
     std::optional<TransferFunction> target_;
     std::vector<SourceSlot> sources_;
     std::vector<HistoryItem> history_;

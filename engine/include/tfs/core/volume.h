@@ -32,6 +32,8 @@ struct Volume {
     std::array<std::array<double, 3>, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     /// False when the file carries no patient frame (axes then stay the identity, a guess).
     bool orientationKnown = false;
+    /// DICOM Modality ("CT", "MR", ...); empty for formats that do not record it.
+    std::string modality;
     /// One-line notices from reading, for the user (series chosen, slices resampled ...).
     /// Never patient data.
     std::vector<std::string> notices;
