@@ -146,3 +146,31 @@ TEST_F(DicomCli, BadSeriesAreOneLineExitTwoNothingWritten) {
 
 }  // namespace
 }  // namespace tfs::test
+
+namespace tfs::test {
+namespace {
+
+TEST_F(DicomCli, WithoutATfTheMatchingPresetAndTheAnteriorViewAreUsed) {
+    const fs::path input = series("ct", 4);
+    const fs::path png = dir_ / "default.png";
+    RunResult r = run("render " + quote(input) + " --size 32 -o " + quote(png));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "tfstudio-cli: note: no --tf given: preset ct-bone\n");
+    EXPECT_TRUE(fs::exists(png));
+    // The default camera of an oriented volume is the anterior view: the same image.
+    const fs::path anterior = dir_ / "anterior.png";
+    r = run("render " + quote(input) + " --preset ct-bone --view anterior --size 32 -o " +
+            quote(anterior));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readText(png), readText(anterior));
+    const fs::path left = dir_ / "left.png";
+    r = run("render " + quote(input) + " --preset ct-bone --view left --size 32 -o " + quote(left));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(readText(png), readText(left));
+    const fs::path bad = dir_ / "bad.png";
+    expectBadInput(run("render " + quote(input) + " --preset ct-brain -o " + quote(bad)),
+                   "--preset: unknown preset 'ct-brain'", bad);
+}
+
+}  // namespace
+}  // namespace tfs::test

@@ -16,8 +16,9 @@ TEST_F(ParseTest, UnknownOptionOfASubcommand) {
 }
 
 TEST_F(ParseTest, MissingRequiredArguments) {
-    const auto out = dir_ / "out.png";
-    expectBadInput(run("render " + quote(sphere()) + " -o " + quote(out)), "--tf", out);
+    // (--tf is optional: without it the volume's default preset is rendered.)
+    expectBadInput(run("render " + quote(sphere()) + " --tf " + quote(tf("a.json", kInteriorTf))),
+                   "--output");
     expectBadInput(run("info"), "volume");
     expectBadInput(run("similarity " + quote(dir_ / "a.png")), "source");
     expectBadInput(run("edit " + quote(dir_ / "spec.json")), "--output");

@@ -48,7 +48,7 @@ void StudioModel::openVolume(const QString& path) {
         }
         volume_ = outcome.volume;
         volumePath_ = path;
-        const Volume& v = volume_->volume;
+        const Volume& v = volume_->volume();
         // An oriented volume opens on its anterior view unless the camera was set already.
         const bool untouched =
             camera_.azimuth == 0.0 && camera_.elevation == 0.0 && camera_.roll == 0.0;
@@ -88,7 +88,7 @@ void StudioModel::setCamera(const Camera& camera) {
 
 void StudioModel::showNamedView(NamedView view) {
     if (!volume_) return;
-    const Volume& v = volume_->volume;
+    const Volume& v = volume_->volume();
     setCamera(viewCamera(v, view, camera_));
     if (const std::string n = viewFrameNotice(v); !n.empty()) emit info(QString::fromStdString(n));
 }
@@ -97,8 +97,8 @@ void StudioModel::resetView() {
     Camera c;
     c.projection = camera_.projection;
     c.viewAngle = camera_.viewAngle;
-    if (volume_ && volume_->volume.orientationKnown)
-        c = viewCamera(volume_->volume, NamedView::Anterior, c);
+    if (volume_ && volume_->volume().orientationKnown)
+        c = viewCamera(volume_->volume(), NamedView::Anterior, c);
     setCamera(c);
 }
 
