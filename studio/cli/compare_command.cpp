@@ -31,6 +31,7 @@ void run(const CompareArgs& a) {
         return solveSegments(a.project, a.choices, a.segments.segments,
                              timeline::TweenMethod::Similarity);
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;

@@ -58,6 +58,7 @@ void run(const EditArgs& a) {
     if (!a.optimizer.empty()) req.optimizer = a.optimizer;
 
     const Volume loaded = loadVolume(spec.volume);
+    printNotices(loaded);
     validate(req.render.clipping, loaded, a.spec + ": clipping");
     const PreparedVolume volume(loaded);
     const std::filesystem::path out = a.outDir;

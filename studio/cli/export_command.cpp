@@ -69,6 +69,7 @@ void run(ExportArgs& a) {
     if (!a.choices.noCache) prepareCacheFolder(cache, "--cache");
 
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     // A piece needs the frames' TFs only (it renders its frames itself, at the export size);
     // an assembly solves nothing either.

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     tfs::cli::addSelectCommand(app);
     tfs::cli::addViewpointCommand(app);
     tfs::cli::addMetricCheckCommand(app);
+    tfs::cli::addPresetCommand(app);
     // CLI11 2.1 reports an unknown subcommand as "a subcommand is required": name it instead.
     if (argc > 1 && argv[1][0] != '-') {
         try {
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
         } catch (const CLI::OptionNotFound&) {
             std::cerr << "tfstudio-cli: unknown subcommand '" << argv[1]
                       << "' (expected info, render, edit, similarity, select, viewpoint, tween, "
-                         "compare, export, farm or metric-check; see "
+                         "compare, export, farm, metric-check or preset; see "
                          "--help)\n";
             return 2;
         }

@@ -24,6 +24,7 @@ void run(const TweenArgs& a) {
     if (!a.segments.segments.empty())
         return solveSegments(a.project, a.choices, a.segments.segments, std::nullopt);
     timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;

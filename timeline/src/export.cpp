@@ -176,9 +176,12 @@ LoadedRun loadRun(const std::filesystem::path& project, const RunChoices& choice
     for (std::size_t k = 0; k < animation.tracks.clipping.size(); ++k)
         validate(animation.tracks.clipping[k].clipping, loaded,
                  project.string() + ": tracks.clipping[" + std::to_string(k) + "].clipping");
+    std::vector<std::string> notices = loaded.notices;
+    if (const std::string n = resolveNamedViews(animation, loaded); !n.empty())
+        notices.push_back(n);
     const auto key = volumeKey(loaded);
-    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)),
-                  runOptions(choices, key)};
+    LoadedRun run{std::move(animation), PreparedVolume(std::move(loaded)), runOptions(choices, key),
+                  std::move(notices)};
     applyLod(run.animation, run.volume, run.options.tween.optimizer, run.options.tween.metric);
     return run;
 }

@@ -145,6 +145,20 @@ Volume readMetaImage(const fs::path& path) {
     if (!origin.empty() && origin.size() != n)
         throw InputError(file, "MetaImage Offset lists " + std::to_string(origin.size()) +
                                    " values for NDims " + std::to_string(n));
+    // TransformMatrix (ITK: the direction of each axis in turn, LPS).
+    const auto matrix = numbers(field({"transformmatrix", "rotation", "orientation"}).value_or(""),
+                                file, "TransformMatrix");
+    if (matrix.size() == 9 && n == 3) {
+        volume.orientationKnown = true;
+        for (int a = 0; a < 3; ++a) {
+            double norm2 = 0.0;
+            for (int c = 0; c < 3; ++c) norm2 += matrix[3 * a + c] * matrix[3 * a + c];
+            if (!(norm2 > 0.0) || !std::isfinite(norm2)) volume.orientationKnown = false;
+            for (int c = 0; c < 3 && norm2 > 0.0; ++c)
+                volume.axes[a][c] = matrix[3 * a + c] / std::sqrt(norm2);
+        }
+        if (!volume.orientationKnown) volume.axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    }
     for (std::size_t a = 0; a < 3; ++a) {
         volume.dims[a] = static_cast<int>(sizes[a]);
         if (a < spacing.size()) volume.spacing[a] = spacing[a];
