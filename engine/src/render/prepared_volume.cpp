@@ -41,7 +41,8 @@ void computeGradients(PreparedVolume::Impl& p) {
             return difference(v.at(hi[0], hi[1], hi[2]), v.at(lo[0], lo[1], lo[2]),
                               span * v.spacing[axis]);
         };
-        const std::size_t sy = std::size_t(nx), sz = sy * ny;
+        // Signed strides: d[i - sy] with an unsigned stride wraps around (undefined for a pointer).
+        const std::ptrdiff_t sy = nx, sz = sy * ny;
         const double dx = 2 * v.spacing[0], dy = 2 * v.spacing[1], dz = 2 * v.spacing[2];
         for (int j = 0; j < ny; ++j) {
             const bool inner = j > 0 && j < ny - 1 && k > 0 && k < nz - 1;
