@@ -38,7 +38,7 @@ TEST(NamedViews, ProjectCamerasTakeANamedViewResolvedAgainstTheVolume) {
     const auto j = nlohmann::json::parse(serializeProject(a, "/tmp"));
     EXPECT_EQ(j["camera"]["view"], "anterior");
     EXPECT_EQ(j["camera"]["zoom"], 1.5);
-    EXPECT_EQ(j["keyframes"][1]["camera"]["view"], "left");
+    EXPECT_EQ(j["tracks"]["tf"][1]["camera"]["view"], "left");  // version 2: keys on the TF track
     // Without a frame the views fall back to the volume axes, said so.
     Animation b =
         parseProject(project(R"({"view": "superior"})", R"({"zoom": 2})"), "/tmp", "p.json");
