@@ -107,7 +107,6 @@ TEST(HostileJson, ATransferFunctionFileOfGigabytesIsRefusedUnread) {
     }
 }
 
-
 // Headers that were read as something else without a word (issue 17: exit 0 on invalid input).
 TEST(HostileNrrd, PerAxisFieldsMustListEveryAxisAndBeFinite) {
     const auto dir = test::scratchDir();
@@ -184,6 +183,12 @@ TEST(HostileNifti, ANonFiniteFrameInUseIsRefused) {
     f.write(reinterpret_cast<const char*>(&nan), 4);
     f.close();
     test::expectInputError(path, "sform");
+}
+
+TEST(HostileNifti, DeclaredVoxelsBeyondTheFileAreRefusedBeforeVtkAllocates) {
+    // Found by the fuzzer: a few hundred bytes declaring gigabytes of voxels made VTK allocate.
+    const std::int16_t dims[3] = {1000, 1000, 1000};
+    test::expectInputError(niftiWith("huge.nii", 42, dims, sizeof dims), "declares");
 }
 
 }  // namespace

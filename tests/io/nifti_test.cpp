@@ -87,7 +87,7 @@ TEST(NiftiErrors, MislabelledTruncatedVectorAndTimeSeries) {
     const auto size = std::filesystem::file_size(dir / "full.nii");
     std::filesystem::copy_file(dir / "full.nii", dir / "cut.nii");
     std::filesystem::resize_file(dir / "cut.nii", size - 1000);
-    test::expectInputError(dir / "cut.nii", "cannot read NIfTI data");
+    test::expectInputError(dir / "cut.nii", "declares 48000 bytes of voxels");
 
     writeNifti(test::rampImage({40, 30, 20}, VTK_SHORT), dir / "full.nii.gz");
     std::filesystem::copy_file(dir / "full.nii.gz", dir / "cut.nii.gz");

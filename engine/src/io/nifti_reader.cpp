@@ -4,6 +4,7 @@
 #include <vtkPointData.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -119,6 +120,31 @@ void checkNiftiHeader(const std::filesystem::path& path, const std::string& file
             throw InputError(file, "NIfTI voxel size pixdim[" + std::to_string(i) + "] is " +
                                        compact(pixdim[i]) + ", not a positive number");
     }
+    // The data the header declares must be in the file before VTK allocates it (a 600-byte
+    // file declared 57 GB to the fuzzer): exactly for plain files, within deflate's 1032:1
+    // for gzip ones.
+    long double voxels = 1;
+    for (int i = 1; i <= int(dim[0]); ++i) voxels *= dim[i] < 1 ? 1 : dim[i];
+    const long double bytes = voxels * (type->bits / 8);
+    const std::uintmax_t onDisk = fileSize(path);
+    std::FILE* raw = std::fopen(path.c_str(), "rb");
+    unsigned char head2[2] = {0, 0};
+    if (raw) {
+        if (std::fread(head2, 1, 2, raw) != 2) head2[0] = 0;
+        std::fclose(raw);
+    }
+    const bool gzip = head2[0] == 0x1f && head2[1] == 0x8b;
+    const double voxOffset =
+        v2 ? double(field<std::int64_t>(h, 168, swap)) : double(field<float>(h, 108, swap));
+    if (!gzip && static_cast<long double>(std::max(voxOffset, 0.0)) + bytes >
+                     static_cast<long double>(onDisk))
+        throw InputError(file, "NIfTI header declares " + compact(double(bytes)) +
+                                   " bytes of voxels, the file holds " + std::to_string(onDisk) +
+                                   " bytes in all");
+    if (gzip && bytes > 1100.0L * static_cast<long double>(onDisk))
+        throw InputError(file, "gzip data of " + std::to_string(onDisk) +
+                                   " bytes cannot hold the " + compact(double(bytes)) +
+                                   " bytes of voxels its header declares");
     const double slope = v2 ? field<double>(h, 176, swap) : field<float>(h, 112, swap);
     const double inter = v2 ? field<double>(h, 184, swap) : field<float>(h, 116, swap);
     if (!std::isfinite(slope) || !std::isfinite(inter))
