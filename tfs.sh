@@ -3,7 +3,7 @@
 # the bundled sample data and runs the main job or the tests.
 #   ./tfs.sh demo    a presentation video and a comparison video of the sample CT head (the main job)
 #   ./tfs.sh test    build and run every test, then the library suites under ASan+UBSan and
-#                    every fuzz harness for a while (TFS_FUZZ_SECONDS each, default 30)
+#                    every fuzz harness for a fixed number of inputs (TFS_FUZZ_SCALE times more)
 #   ./tfs.sh bench   the benchmarks behind docs/benchmarks.md
 #   ./tfs.sh experiments  the edits and the metric check behind docs/editing-results.md, metric-check.md
 #   ./tfs.sh sanitize | fuzz    those two stages alone
@@ -220,27 +220,34 @@ sanitize() {
         fi' "$SAN_BUILD"
 }
 
-# Each harness for TFS_FUZZ_SECONDS from its seed corpus (fuzz/corpus); a crash, a sanitizer
-# report, a leak, a 10 s input or 2 GB of memory fails the run and leaves the input in
-# $SAN_BUILD/fuzz/findings (add it to the regression tests).
+# Each harness for a fixed number of inputs from its seed corpus (fuzz/corpus), seeded, from an
+# empty working corpus: the same inputs on every machine, so what passed here passes in CI (a
+# time budget would explore further on a faster machine). TFS_FUZZ_SCALE multiplies the counts
+# for longer runs. A crash, a sanitizer report, a leak, a 10 s input or 2 GB of memory fails the
+# run and leaves the input in $SAN_BUILD/fuzz/findings (add it to the regression tests).
 fuzz() {
     sanitize_build
     sanitizer_env
-    local seconds=${TFS_FUZZ_SECONDS:-30}
+    local scale=${TFS_FUZZ_SCALE:-1}
     local findings=$SAN_BUILD/fuzz/findings
     mkdir -p "$findings"
     local -A corpus=([fuzz_volume_nrrd]=nrrd [fuzz_volume_mhd]=mhd [fuzz_volume_nifti]=nifti
         [fuzz_tf_json]=tf [fuzz_edit_spec]=edit [fuzz_project]=project)
+    # About 30 s each on 2 cores (the volume harnesses render what loads, hence fewer).
+    local -A runs=([fuzz_volume_nrrd]=4000 [fuzz_volume_mhd]=25000 [fuzz_volume_nifti]=10000
+        [fuzz_tf_json]=20000 [fuzz_edit_spec]=20000 [fuzz_project]=20000)
     for harness in fuzz_volume_nrrd fuzz_volume_mhd fuzz_volume_nifti fuzz_tf_json \
         fuzz_edit_spec fuzz_project; do
-        log "fuzzing $harness for ${seconds} s"
+        local n=$((runs[$harness] * scale))
+        log "fuzzing $harness: $n inputs"
         local work=$SAN_BUILD/fuzz/corpus-$harness
-        mkdir -p "$work"
-        "$SAN_BUILD/fuzz/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        rm -rf "$work" && mkdir -p "$work"
+        "$SAN_BUILD/fuzz/$harness" -runs="$n" -timeout=10 -rss_limit_mb=2048 \
             -max_len=8192 -seed=1 -print_final_stats=1 -artifact_prefix="$findings/$harness-" \
             "$work" "$ROOT/fuzz/corpus/${corpus[$harness]}" 2>"$SAN_BUILD/fuzz/$harness.log" ||
             { tail -60 "$SAN_BUILD/fuzz/$harness.log"; log "$harness found a problem"; exit 1; }
-        grep -E "^stat::number_of_executed_units" "$SAN_BUILD/fuzz/$harness.log" >&2 || true
+        grep -E "^stat::(number_of_executed_units|average_exec_per_sec)" \
+            "$SAN_BUILD/fuzz/$harness.log" >&2 || true
     done
 }
 

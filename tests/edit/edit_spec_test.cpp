@@ -75,6 +75,9 @@ TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
     expectError(R"({"op":"blend","sources":[{"tf":"a.json","alpha":0.5}]})", "two sources");
     expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})", "tf_kind", R"(, "tf_kind": "2d")");
     EXPECT_THROW(parseEditSpec("{not json", dir, "spec.json"), InputError);
+    // Found by the fuzzer: a number beyond double range is nlohmann's out_of_range, which
+    // escaped as an uncaught exception.
+    EXPECT_THROW(parseEditSpec("[" + std::string(400, '6') + "]", dir, "spec.json"), InputError);
     expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})",
                 "metric: expected a string, got a number", R"(, "metric": 5)");
     // Absurd settings that allocated gigabytes or wrapped around (issue 17) name their field.

@@ -197,7 +197,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a huge number
         throw InputError(what, "not valid JSON (" + jsonErrorMessage(e.what()) + ")");
     }
     const SpecReader r(baseDir, what);

@@ -171,7 +171,7 @@ ValiditySuite loadValiditySuite(const std::filesystem::path& path) {
     json j;
     try {
         j = json::parse(content);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a huge number
         throw InputError(path.string(), "not valid JSON (" + jsonErrorMessage(e.what()) + ")");
     }
     const SuiteReader r(path);
