@@ -234,8 +234,8 @@ fuzz() {
     local -A corpus=([fuzz_volume_nrrd]=nrrd [fuzz_volume_mhd]=mhd [fuzz_volume_nifti]=nifti
         [fuzz_tf_json]=tf [fuzz_edit_spec]=edit [fuzz_project]=project)
     # About 30 s each on 2 cores (the volume harnesses render what loads, hence fewer).
-    local -A runs=([fuzz_volume_nrrd]=4000 [fuzz_volume_mhd]=25000 [fuzz_volume_nifti]=10000
-        [fuzz_tf_json]=20000 [fuzz_edit_spec]=20000 [fuzz_project]=20000)
+    local -A runs=([fuzz_volume_nrrd]=6000 [fuzz_volume_mhd]=25000 [fuzz_volume_nifti]=10000
+        [fuzz_tf_json]=200000 [fuzz_edit_spec]=200000 [fuzz_project]=200000)
     for harness in fuzz_volume_nrrd fuzz_volume_mhd fuzz_volume_nifti fuzz_tf_json \
         fuzz_edit_spec fuzz_project; do
         local n=$((runs[$harness] * scale))

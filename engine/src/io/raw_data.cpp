@@ -230,9 +230,19 @@ void inflateVoxels(const fs::path& path, std::uintmax_t offset, std::size_t skip
 
 void readAsciiVoxels(const fs::path& path, std::uintmax_t offset, std::size_t count,
                      std::vector<float>& out) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(offset));
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // A folder opens as a stream on Linux and throws on the first read (found by the fuzzer:
+    // "ElementDataFile = ." with ASCII data).
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw InputError(displayName(path), "the voxel data is not a regular file");
+    std::string text;
+    try {
+        std::ifstream in(path, std::ios::binary);
+        in.seekg(static_cast<std::streamoff>(offset));
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::ios_base::failure& e) {
+        throw InputError(displayName(path), std::string("cannot read the voxel data: ") + e.what());
+    }
     out.clear();
     out.reserve(std::min(count, text.size() / 2 + 1));  // dims may be wrong: size by text
     const char* p = text.c_str();
