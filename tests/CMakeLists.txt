@@ -49,8 +49,8 @@ endif()
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 if(cli_tests)
     add_executable(tfs_cli_tests ${cli_tests})
-    target_link_libraries(tfs_cli_tests PRIVATE tfs_engine tfs_export tfs_test_support
-        tfs_test_dicom GTest::gtest_main)
+    target_link_libraries(tfs_cli_tests PRIVATE tfs_cli tfs_test_support tfs_test_dicom
+        GTest::gtest_main)
     target_compile_definitions(tfs_cli_tests PRIVATE TFS_CLI_PATH="$<TARGET_FILE:tfstudio-cli>")
     add_dependencies(tfs_cli_tests tfstudio-cli)
     gtest_discover_tests(tfs_cli_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

@@ -12,7 +12,8 @@
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
 #include "tfs/export/comparison.h"
-#include "tfs/timeline/export.h"
+#include "tfs/export/run_plots.h"
+#include "tfs/export/sequence_folder.h"
 #include "tfs/timeline/lod.h"
 #include "tween_flags.h"
 
@@ -21,7 +22,7 @@ namespace {
 
 struct CompareArgs {
     std::string project;
-    timeline::RunChoices choices;
+    RunChoices choices;
     SegmentChoices segments;
 };
 
@@ -30,7 +31,7 @@ void run(const CompareArgs& a) {
     if (!a.segments.segments.empty())
         return solveSegments(a.project, a.choices, a.segments.segments,
                              timeline::TweenMethod::Similarity);
-    timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
@@ -38,14 +39,14 @@ void run(const CompareArgs& a) {
     timeline::SequenceOptions& options = run.options;
     const std::filesystem::path out = a.choices.outDir;
     nlohmann::json summary;
-    std::vector<timeline::ExportSummary> runs;
+    std::vector<video::FolderExport> runs;
     using timeline::TweenMethod;
     const std::vector<TweenMethod> methods{TweenMethod::Linear, TweenMethod::OptimalTransport,
                                            TweenMethod::Similarity};
     for (TweenMethod method : methods) {
         options.method = method;
         const std::string name = timeline::toString(method);
-        runs.push_back(timeline::exportAnimation(volume, animation, options, out / name));
+        runs.push_back(video::exportFolder(volume, animation, options, out / name));
         const auto& m = runs.back().metrics;
         double largestStep = 0;
         for (const auto& seg : m.segments) largestStep = std::max(largestStep, seg.maxStepShare);
@@ -64,8 +65,8 @@ void run(const CompareArgs& a) {
     writeFileAtomic(out / "compare.json", summary.dump(2) + "\n");
     // Mean delta E between consecutive frames. Listed linear, similarity, ot so that the plot keeps
     // its colours (orange, green) and optimal transport comes in purple.
-    const Image change = timeline::changePlot(
-        {&runs[0].metrics, &runs[2].metrics, &runs[1].metrics}, {"linear", "similarity", "ot"});
+    const Image change = video::changePlot({&runs[0].metrics, &runs[2].metrics, &runs[1].metrics},
+                                           {"linear", "similarity", "ot"});
     writePng(out / "change.png", change);
     // The comparison video (docs/export.md): the three tweens left to right in the order above,
     // captions on, the change plot below.
@@ -86,7 +87,7 @@ void addCompareCommand(CLI::App& app) {
     auto a = std::make_shared<CompareArgs>();
     CLI::App* sub = app.add_subcommand(
         "compare", "Tween a project linearly, by optimal transport and by similarity; compare");
-    timeline::RunChoices& c = a->choices;
+    RunChoices& c = a->choices;
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", c.outDir, "Output folder (linear/, ot/, similarity/, compare.json)")
         ->required();

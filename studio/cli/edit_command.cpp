@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "cli_common.h"
 #include "interrupt.h"
@@ -57,10 +58,11 @@ void run(const EditArgs& a) {
     if (!a.metric.empty()) req.metric = a.metric;
     if (!a.optimizer.empty()) req.optimizer = a.optimizer;
 
-    const Volume loaded = loadVolume(spec.volume);
-    printNotices(loaded);
-    validate(req.render.clipping, loaded, a.spec + ": clipping");
-    const PreparedVolume volume(loaded);
+    std::optional<Volume> read;
+    flagged(a.spec + ": volume", [&] { read.emplace(loadVolume(spec.volume)); });
+    printNotices(*read);
+    validate(req.render.clipping, *read, a.spec + ": clipping");
+    const PreparedVolume volume(std::move(*read));  // one copy of the voxels, not two
     const std::filesystem::path out = a.outDir;
     prepareOutDir(out);
     // On a terminal the progress line updates in place; in a log, one line every 10 generations.

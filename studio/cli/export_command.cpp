@@ -16,7 +16,7 @@
 #include "tfs/core/error.h"
 #include "tfs/export/frame_range.h"
 #include "tfs/export/pipeline.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "tween_flags.h"
 
 namespace tfs::cli {
@@ -27,7 +27,7 @@ struct ExportArgs {
     ExportFlags video;
     int workers = 0;
     bool quiet = false, assemble = false;
-    timeline::RunChoices choices;
+    RunChoices choices;
 };
 
 video::ProgressCallback progressPrinter(bool quiet, const char* what) {
@@ -68,7 +68,7 @@ void run(ExportArgs& a) {
     // Before the tween, not after it: a cache that cannot be a writable folder is bad input.
     if (!a.choices.noCache) prepareCacheFolder(cache, "--cache");
 
-    timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     // A piece needs the frames' TFs only (it renders its frames itself, at the export size);
@@ -125,7 +125,7 @@ void run(ExportArgs& a) {
 void addExportCommand(CLI::App& app) {
     auto a = std::make_shared<ExportArgs>();
     CLI::App* sub = app.add_subcommand("export", "Tween an animation project and encode a video");
-    timeline::RunChoices& c = a->choices;
+    RunChoices& c = a->choices;
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", a->out, "Output video (a folder for --codec png)")->required();
     a->video.add(*sub);

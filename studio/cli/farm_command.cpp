@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct FarmArgs {
     std::string project, out, dir, cache, partition, time, farmDir;
     ExportFlags video;
-    timeline::RunChoices choices;
+    RunChoices choices;
     int chunks = 4, cpus = 0;
     bool slurm = false, dryRun = false;
     std::vector<int> resubmitChunks;
@@ -96,7 +96,7 @@ void runSubmit(FarmArgs& a) {
     if (!a.dryRun && !slurm::available("sbatch"))
         throw InputError("--slurm", "sbatch is not on PATH: run farm on a Slurm submit host");
     (void)a.video.encoder(a.out);
-    (void)timeline::runOptions(a.choices, {});
+    (void)runOptions(a.choices, {});
     if (a.choices.noCache) throw InputError("--no-cache", "a farm works through its cache");
     FarmPlan plan;
     plan.project = fs::absolute(a.project).lexically_normal();

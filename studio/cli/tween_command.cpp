@@ -7,7 +7,7 @@
 #include "cli_common.h"
 #include "interrupt.h"
 #include "tfs/core/error.h"
-#include "tfs/timeline/export.h"
+#include "tfs/export/sequence_folder.h"
 #include "tfs/timeline/lod.h"
 #include "tween_flags.h"
 
@@ -16,20 +16,20 @@ namespace {
 
 struct TweenArgs {
     std::string project;
-    timeline::RunChoices choices;
+    RunChoices choices;
     SegmentChoices segments;
 };
 
 void run(const TweenArgs& a) {
     if (!a.segments.segments.empty())
         return solveSegments(a.project, a.choices, a.segments.segments, std::nullopt);
-    timeline::LoadedRun run = timeline::loadRun(a.project, a.choices);
+    LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
     run.options.tween.keepGoing = [] { return !interrupted(); };
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;
     const timeline::SequenceOptions& options = run.options;
-    const auto s = timeline::exportAnimation(volume, animation, options, a.choices.outDir);
+    const auto s = video::exportFolder(volume, animation, options, a.choices.outDir);
     std::printf("%zu frames, non-uniformity %.3f, mean |S - target| %.3f, %s, %.1f s\n",
                 s.sequence.frames.size(), s.metrics.nonUniformity, s.metrics.meanTargetError,
                 s.metrics.monotone ? "monotone" : "NOT monotone", s.seconds);
@@ -40,7 +40,7 @@ void run(const TweenArgs& a) {
 void addTweenCommand(CLI::App& app) {
     auto a = std::make_shared<TweenArgs>();
     CLI::App* sub = app.add_subcommand("tween", "Render the frames of an animation project");
-    timeline::RunChoices& c = a->choices;
+    RunChoices& c = a->choices;
     sub->add_option("project", a->project, "Animation project (JSON)")->required();
     sub->add_option("-o,--out", c.outDir, "Output folder")->required();
     addMethodFlag(*sub, c);

@@ -9,7 +9,7 @@
 
 namespace tfs::cli {
 
-void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
+void addTweenFlags(CLI::App& sub, RunChoices& c) {
     sub.add_option("--pace", c.pace,
                    "alpha (default) or even: re-time the in-betweens to equal image change");
     sub.add_flag("--monotone-pacing", c.monotonePacing,
@@ -25,12 +25,12 @@ void addTweenFlags(CLI::App& sub, timeline::RunChoices& c) {
     sub.add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
 }
 
-void addMethodFlag(CLI::App& sub, timeline::RunChoices& c) {
+void addMethodFlag(CLI::App& sub, RunChoices& c) {
     sub.add_option("--method", c.method,
                    "linear, ot (optimal transport) or similarity: overrides every segment");
 }
 
-std::vector<std::string> tweenFlagArgs(const timeline::RunChoices& c) {
+std::vector<std::string> tweenFlagArgs(const RunChoices& c) {
     std::vector<std::string> a;
     std::ostringstream coherence;
     coherence.precision(17);
@@ -47,20 +47,20 @@ std::vector<std::string> tweenFlagArgs(const timeline::RunChoices& c) {
     return a;
 }
 
-void SegmentChoices::add(CLI::App& sub, timeline::RunChoices& c) {
+void SegmentChoices::add(CLI::App& sub, RunChoices& c) {
     sub.add_option("--segments", segments,
                    "Solve only segments A-B (0-based) into the tween cache; write nothing else");
     sub.add_option("--cache", c.cacheDir, "Tween cache folder (default OUTDIR/.cache)");
 }
 
-void solveSegments(const std::string& project, const timeline::RunChoices& choices,
-                   const std::string& range, std::optional<timeline::TweenMethod> method) {
+void solveSegments(const std::string& project, const RunChoices& choices, const std::string& range,
+                   std::optional<timeline::TweenMethod> method) {
     const auto [first, last] = parseRange(range, "--segments");
     if (choices.noCache) throw InputError("--segments", "solves into the cache: drop --no-cache");
     const std::filesystem::path cache = choices.cacheDir.empty()
                                             ? std::filesystem::path(choices.outDir) / ".cache"
                                             : std::filesystem::path(choices.cacheDir);
-    timeline::LoadedRun run = timeline::loadRun(project, choices);
+    LoadedRun run = loadRun(project, choices);
     const int count = static_cast<int>(run.animation.segments.size());
     if (last >= count)
         throw InputError("--segments", range + " is outside the project's segments 0-" +

@@ -6,31 +6,31 @@
 #include <string>
 #include <vector>
 
-#include "tfs/timeline/export.h"
+#include "run_setup.h"
 
 namespace tfs::cli {
 
 /// Registers --pace, --monotone-pacing, --seed, --generations, --population, --coherence,
 /// --no-warm-start, --literal-targets and --no-cache on `sub`, filling `choices`.
-void addTweenFlags(CLI::App& sub, timeline::RunChoices& choices);
+void addTweenFlags(CLI::App& sub, RunChoices& choices);
 /// Registers --method (linear, ot or similarity: overrides every segment's method) for `tween` and
 /// `export`; `compare` runs them all.
-void addMethodFlag(CLI::App& sub, timeline::RunChoices& choices);
+void addMethodFlag(CLI::App& sub, RunChoices& choices);
 /// The flags addTweenFlags and addMethodFlag fill, as command-line arguments (only those given;
 /// --no-cache never: a farm needs its cache).
-std::vector<std::string> tweenFlagArgs(const timeline::RunChoices& choices);
+std::vector<std::string> tweenFlagArgs(const RunChoices& choices);
 
 /// --segments A-B and --cache DIR of `tween` and `compare`.
 struct SegmentChoices {
     std::string segments;
-    void add(CLI::App& sub, timeline::RunChoices& choices);
+    void add(CLI::App& sub, RunChoices& choices);
 };
 
 /// `--segments A-B`: solves those segments into the tween cache (choices.cacheDir, else
 /// OUTDIR/.cache) and writes nothing else; `method` overrides the segments' (compare: similarity,
 /// the only method with something to solve). Prints one line per segment. Throws InputError for
 /// a bad range or cache, and what the tween throws.
-void solveSegments(const std::string& project, const timeline::RunChoices& choices,
-                   const std::string& range, std::optional<timeline::TweenMethod> method);
+void solveSegments(const std::string& project, const RunChoices& choices, const std::string& range,
+                   std::optional<timeline::TweenMethod> method);
 
 }  // namespace tfs::cli

@@ -91,5 +91,40 @@ TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
     expectError(fuse, "'threads'", R"(, "ga": {"threads": -5})");
 }
 
+// Issue 17: edit errors that named neither the spec nor the field (files it refers to, rects,
+// GA rates, names checked by other modules) now read "spec.json: FIELD: problem".
+TEST_F(EditSpecTest, EveryErrorNamesTheSpecAndTheFieldPath) {
+    auto expectAt = [&](const std::string& ops, const std::string& prefix,
+                        const std::string& extra = "") {
+        try {
+            parse(ops, extra);
+            FAIL() << "expected InputError for " << ops << extra;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("spec.json: " + prefix, 0), 0u) << e.what();
+        }
+    };
+    const std::string fuse = R"({"op":"fuse","sources":[{"tf":"a.json"}]})";
+    expectAt(R"({"op":"fuse","sources":[{"tf":"a.json"},{"tf":"missing.json"}]})",
+             "operations[0].sources[1].tf: ");
+    expectAt(R"({"op":"fuse","sources":[{"tf":"a.json","mask":"nope.png"}]})",
+             "operations[0].sources[0].mask: ");
+    expectAt(R"({"op":"fuse","sources":[{"tf":"a.json","rect":[0,0,-5,3]}]})",
+             "operations[0].sources[0].rect: rectangle -5x3 is empty");
+    expectAt(R"({"op":"delete","tf":"a.json","remove_rect":[300,300,10,10]})",
+             "operations[0].remove_rect: rectangle [300, 300, 10, 10] lies outside");
+    expectAt(R"({"op":"delete","tf":"a.json","keep_rect":[0,0,256,256]})",
+             "operations[0]: the region to remove is empty");
+    expectAt(R"({"op":"delete","tf":"missing.json","keep_rect":[0,0,9,9]})", "operations[0].tf: ");
+    expectAt(fuse, "ga: 'crossover' must lie in [0, 1], got 2", R"(, "ga": {"crossover": 2})");
+    expectAt(fuse, "ga: 'mutation' must lie in [0, 1], got -1", R"(, "ga": {"mutation": -1})");
+    expectAt(fuse, "ga: 'seed' must be a whole number >= 0, got -1", R"(, "ga": {"seed": -1})");
+    expectAt(fuse, "ga.optimizer: ", R"(, "ga": {"optimizer": "annealing"})");
+    expectAt(fuse, "metric: ", R"(, "metric": "psnr")");
+    expectAt(fuse, "threshold: ", R"(, "threshold": -1)");
+    expectAt(fuse, "'samples_per_voxel' must lie in", R"(, "samples_per_voxel": 0)");
+    expectAt(R"({"op":"fuse","sources":[{"tf":"a.json","vote":2}]})",
+             "operations[0].sources[0]: 'vote' 2 lies outside [0, 1]");
+}
+
 }  // namespace
 }  // namespace tfs

@@ -9,7 +9,7 @@
 #include "test_paths.h"
 #include "test_tfs.h"
 #include "tfs/render/renderer.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "tfs/timeline/project.h"
 #include "tfs/timeline/tween.h"
 

@@ -14,7 +14,7 @@
 #include "method_names.h"
 #include "segment_table.h"
 #include "tfs/tf/tf_io.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "timeline_model.h"
 #include "tween_runner.h"
 

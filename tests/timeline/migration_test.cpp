@@ -8,7 +8,7 @@
 #include "tfs/core/error.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/tf/tf_io.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "tfs/timeline/project.h"
 #include "tfs/timeline/tween.h"
 

@@ -9,7 +9,7 @@
 #include "phantoms.h"
 #include "test_tfs.h"
 #include "tfs/core/error.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/project.h"
 #include "tfs/timeline/tween.h"

@@ -118,10 +118,6 @@ TEST(SequenceMetrics, LabAndVariationHaveKnownValues) {
     EXPECT_NEAR(meanLabDifference(black, half), 50.0, 0.01);  // delta E 100 over 2 pixels
     EXPECT_DOUBLE_EQ(coefficientOfVariation({2, 2, 2}), 0.0);
     EXPECT_NEAR(coefficientOfVariation({1, 3}), 0.5, 1e-12);  // stddev 1 / mean 2
-    PlotAxes axes;
-    axes.title = "t";
-    const Image p = plot({{{0, 1, 0.5}, {255, 0, 0}, false, "red"}}, axes, 200, 120);
-    EXPECT_EQ(p.width, 200);
 }
 
 TEST_F(TweenTest, LodMergeReplacesExactlyTheMergedKeyframes) {

@@ -21,17 +21,6 @@ namespace tfs::timeline {
 
 using nlohmann::json;
 
-std::string contentHash(const std::string& text) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char out[17];
-    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-    return out;
-}
-
 RenderSettings renderSettings(const Animation& animation) {
     RenderSettings s;
     s.width = animation.width;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -29,6 +30,27 @@ class SpecReader {
         throw InputError(what_, where.empty() ? problem : where + ": " + problem);
     }
 
+    /// Runs `load` and puts the spec and the field in front of what it throws, so a missing or
+    /// bad file reads "spec.json: operations[0].sources[1].tf: /x.json: file not found".
+    template <class Load>
+    auto referenced(const std::string& where, const std::string& key, Load&& load) const {
+        try {
+            return load();
+        } catch (const InputError& e) {
+            fail(field(where, key), e.what());
+        }
+    }
+
+    static std::string shortNumber(double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", v);
+        return text;
+    }
+
+    static std::string field(const std::string& where, const std::string& key) {
+        return where.empty() ? key : where + "." + key;
+    }
+
     void allowOnly(const json& j, const std::string& where, std::set<std::string> keys) const {
         if (!j.is_object()) fail(where, "must be a JSON object");
         for (const auto& [k, v] : j.items())
@@ -43,6 +65,16 @@ class SpecReader {
         }
         if (!j[key].is_number()) fail(where, "'" + key + "' must be a number");
         return j[key].get<double>();
+    }
+
+    /// A number in [lo, hi], or `fallback` when absent.
+    double number(const json& j, const std::string& key, const std::string& where, double fallback,
+                  double lo, double hi) const {
+        const double v = number(j, key, where, fallback);
+        if (!(v >= lo && v <= hi))
+            fail(where, "'" + key + "' must lie in [" + shortNumber(lo) + ", " + shortNumber(hi) +
+                            "], got " + j[key].dump());
+        return v;
     }
 
     /// A whole number in [lo, hi] (named in the message), or `fallback` when absent.
@@ -79,42 +111,55 @@ class SpecReader {
         return c;
     }
 
-    PixelRect rect(const json& j, const std::string& where) const {
-        if (!j.is_array() || j.size() != 4) fail(where, "a rect is [x, y, width, height]");
+    /// The rectangle at j[key] as a mask of the w x h edit view.
+    Mask rect(const json& j, const std::string& key, const std::string& where, int w, int h) const {
+        const json& v = j[key];
+        const std::string at = field(where, key);
+        if (!v.is_array() || v.size() != 4) fail(at, "a rect is [x, y, width, height]");
         PixelRect r;
         for (int q = 0; q < 4; ++q) {
-            if (!j[q].is_number_integer()) fail(where, "rect values must be whole pixels");
-            r[q] = j[q].get<int>();
+            if (!v[q].is_number_integer() || v[q].get<double>() < -65536 ||
+                v[q].get<double>() > 65536)
+                fail(at, "rect values must be whole pixels");
+            r[q] = v[q].get<int>();
         }
-        return r;
+        return referenced(where, key, [&] { return rectangleMask(w, h, r); });
     }
 
     Mask mask(const json& j, const std::string& key, const std::string& where, int w, int h) const {
         const auto path = file(j, key, where);
-        Mask m = readMaskPng(path);
-        if (m.count() == 0) throw InputError(path.string(), "mask selects no pixels");
-        if (std::int64_t(m.width) * h != std::int64_t(m.height) * w)
-            throw InputError(path.string(), "mask is " + std::to_string(m.width) + "x" +
-                                                std::to_string(m.height) + ", not the " +
-                                                std::to_string(w) + "x" + std::to_string(h) +
-                                                " edit view or a scaling of it");
-        return resizeMask(m, w, h);  // a mask drawn on a 512 px view applies at 256 px
+        return referenced(where, key, [&] {
+            Mask m = readMaskPng(path);
+            if (m.count() == 0) throw InputError(path.string(), "mask selects no pixels");
+            if (std::int64_t(m.width) * h != std::int64_t(m.height) * w)
+                throw InputError(path.string(), "mask is " + std::to_string(m.width) + "x" +
+                                                    std::to_string(m.height) + ", not the " +
+                                                    std::to_string(w) + "x" + std::to_string(h) +
+                                                    " edit view or a scaling of it");
+            return resizeMask(m, w, h);  // a mask drawn on a 512 px view applies at 256 px
+        });
+    }
+
+    TransferFunction tf(const json& j, const std::string& where,
+                        std::filesystem::path& path) const {
+        path = file(j, "tf", where);
+        return referenced(where, "tf", [&] { return loadTransferFunction(path); });
     }
 
     EditSource source(const json& j, const std::string& where, const std::string& weightKey,
                       EditRequest& req) const {
         allowOnly(j, where, {"tf", weightKey, "rect", "mask", "camera", "label"});
         EditSource s;
-        const auto tfPath = file(j, "tf", where);
-        s.tf = loadTransferFunction(tfPath);
+        std::filesystem::path tfPath;
+        s.tf = tf(j, where, tfPath);
         s.label = j.contains("label") ? j["label"].get<std::string>() : tfPath.filename().string();
         s.weight = number(j, weightKey, where, 1.0, weightKey == "alpha");
         if (!(s.weight >= 0.0 && s.weight <= 1.0))
-            fail(where, "'" + weightKey + "' " + std::to_string(s.weight) + " lies outside [0, 1]");
+            fail(where, "'" + weightKey + "' " + j[weightKey].dump() + " lies outside [0, 1]");
         const int w = req.render.width, h = req.render.height;
         if (j.contains("rect") && j.contains("mask"))
             fail(where, "give 'rect' or 'mask', not both");
-        if (j.contains("rect")) s.mask = rectangleMask(w, h, rect(j["rect"], where));
+        if (j.contains("rect")) s.mask = rect(j, "rect", where, w, h);
         if (j.contains("mask")) s.mask = mask(j, "mask", where, w, h);
         if (j.contains("camera")) s.camera = camera(j["camera"], where + ".camera");
         return s;
@@ -144,8 +189,8 @@ class SpecReader {
                        "label"});
             out.op = EditOp::Delete;
             EditSource s;
-            const auto tfPath = file(j, "tf", where);
-            s.tf = loadTransferFunction(tfPath);
+            std::filesystem::path tfPath;
+            s.tf = tf(j, where, tfPath);
             s.label =
                 j.contains("label") ? j["label"].get<std::string>() : tfPath.filename().string();
             const int w = req.render.width, h = req.render.height;
@@ -154,11 +199,15 @@ class SpecReader {
             if (given != 1)
                 fail(where, "give exactly one of remove_mask, remove_rect, keep_mask, keep_rect");
             if (j.contains("remove_mask")) s.mask = mask(j, "remove_mask", where, w, h);
-            if (j.contains("remove_rect"))
-                s.mask = rectangleMask(w, h, rect(j["remove_rect"], where));
+            if (j.contains("remove_rect")) s.mask = rect(j, "remove_rect", where, w, h);
             if (j.contains("keep_mask")) s.mask = invertMask(mask(j, "keep_mask", where, w, h));
-            if (j.contains("keep_rect"))
-                s.mask = invertMask(rectangleMask(w, h, rect(j["keep_rect"], where)));
+            if (j.contains("keep_rect")) s.mask = invertMask(rect(j, "keep_rect", where, w, h));
+            if (s.mask->count() == 0)
+                fail(where,
+                     "the region to remove is empty (the keep "
+                     "region covers the whole image)");
+            if (s.mask->count() == s.mask->values.size())
+                fail(where, "the region to remove covers the whole image, nothing is left to keep");
             if (j.contains("camera")) s.camera = camera(j["camera"], where + ".camera");
             out.sources.push_back(std::move(s));
             return out;
@@ -173,16 +222,25 @@ class SpecReader {
                    "threads"});
         auto& s = req.optimizerSettings;
         s.population = integer(j, "population", "ga", s.population, 2, 10000);
-        s.crossover = number(j, "crossover", "ga", s.crossover);
-        s.mutation = number(j, "mutation", "ga", s.mutation);
+        s.crossover = number(j, "crossover", "ga", s.crossover, 0.0, 1.0);
+        s.mutation = number(j, "mutation", "ga", s.mutation, 0.0, 1.0);
         s.maxGenerations = integer(j, "max_generations", "ga", s.maxGenerations, 0, 100000);
         s.elitism = integer(j, "elitism", "ga", s.elitism, 0, 9999);
         s.stallGenerations = integer(j, "stall_generations", "ga", s.stallGenerations, 0, 100000);
-        s.tolerance = number(j, "tolerance", "ga", s.tolerance);
-        s.relativeTolerance = number(j, "relative_tolerance", "ga", s.relativeTolerance);
-        s.seed = static_cast<std::uint64_t>(number(j, "seed", "ga", double(s.seed)));
+        s.tolerance = number(j, "tolerance", "ga", s.tolerance, 0.0, 1e9);
+        s.relativeTolerance = number(j, "relative_tolerance", "ga", s.relativeTolerance, 0.0, 1.0);
+        if (j.contains("seed")) {
+            // Seeds are whole numbers a double holds exactly (what --seed takes too).
+            const json& v = j["seed"];
+            if (!v.is_number_integer() || v.get<double>() < 0 || v.get<double>() > 9.007e15)
+                fail("ga", "'seed' must be a whole number >= 0, got " + v.dump());
+            s.seed = v.get<std::uint64_t>();
+        }
         s.threads = integer(j, "threads", "ga", s.threads, 0, 1024);
-        if (j.contains("optimizer")) req.optimizer = j["optimizer"].get<std::string>();
+        if (j.contains("optimizer")) {
+            req.optimizer = j["optimizer"].get<std::string>();
+            referenced("ga", "optimizer", [&] { return makeOptimizer(req.optimizer); });
+        }
     }
 
   private:
@@ -228,12 +286,19 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
             if (*size < 16 || *size > 4096) r.fail("size", "must lie between 16 and 4096 pixels");
             req.render.width = req.render.height = *size;
         }
-        req.render.samplesPerVoxel = r.number(j, "samples_per_voxel", "", 2.0);
+        req.render.samplesPerVoxel = r.number(j, "samples_per_voxel", "", 2.0, 0.1, 64.0);
         // Clipping is part of the view: sources, candidates and targets all render clipped.
         if (j.contains("clipping"))
             req.render.clipping = parseClipping(j["clipping"].dump(), what + ": clipping");
-        if (j.contains("metric")) req.metric = j["metric"].get<std::string>();
+        if (j.contains("metric")) {
+            req.metric = j["metric"].get<std::string>();
+            r.referenced("", "metric", [&] { return parseEnergy(req.metric); });
+        }
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
+        r.referenced("", "threshold", [&] {
+            validateOptions(req.metricOptions);
+            return 0;
+        });
         req.linearSteps = r.integer(j, "linear_steps", "", 0, 0, 101);
         if (req.linearSteps == 1) r.fail("", "'linear_steps' must be 0 (automatic) or 2 to 101");
         if (j.contains("background")) {
@@ -261,13 +326,6 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
                                           (is2D(s.tf) ? "2D" : "1D") + " TF");
     } catch (const json::exception& e) {
         throw InputError(what, jsonErrorMessage(e.what()));
-    }
-    try {
-        (void)parseEnergy(spec.request.metric);
-        validateOptions(spec.request.metricOptions);
-        (void)makeOptimizer(spec.request.optimizer);
-    } catch (const InputError& e) {
-        throw InputError(what, e.what());
     }
     return spec;
 }

@@ -45,6 +45,97 @@ int linearSteps(std::size_t sources, int requested) {
     }
 }
 
+/// The paper's baseline: every weight combination of the distinct source TFs on a grid, the best
+/// one kept (and its image, similarities and visibility shares, for the report).
+LinearBaseline linearBaseline(EditProblem& problem, int requestedSteps, int threads,
+                              std::vector<Lut>& scratch, long& evaluations) {
+    TfEncoding& encoding = problem.encoding();
+    const LutDomain& domain = problem.domain();
+    const std::size_t n = problem.distinctTfs().size();
+    const int steps = linearSteps(n, requestedSteps);
+    long grid = 1;
+    for (std::size_t k = 0; k < n; ++k) grid *= steps;
+    std::vector<double> gridEnergy(grid);
+    auto weightsOf = [&](long index) {
+        std::vector<double> w(n);
+        for (std::size_t k = 0; k < n; ++k, index /= steps)
+            w[k] = double(index % steps) / (steps - 1);
+        return w;
+    };
+    parallelFor(threads, threads, [&](int worker) {
+        for (long i = worker; i < grid; i += threads) {
+            buildLut(encoding.linearTf(weightsOf(i)), domain, scratch[worker]);
+            gridEnergy[i] = problem.evaluate(scratch[worker]).energy;
+        }
+    });
+    evaluations = grid;
+    LinearBaseline lin;
+    lin.weights =
+        weightsOf(std::min_element(gridEnergy.begin(), gridEnergy.end()) - gridEnergy.begin());
+    lin.tf = encoding.linearTf(lin.weights);
+    VisibleWeights visible;
+    const auto value = problem.evaluate(buildLut(lin.tf, domain), 0, &lin.image, &visible);
+    lin.energy = value.energy;
+    lin.similarity = value.similarity;
+    lin.visibilityShares = problem.visibilityShares(visible);
+    return lin;
+}
+
+/// The genomes the search starts from besides random linear combinations: the best linear
+/// combination, each source alone, the caller's warm starts, then each source's bands.
+std::vector<std::vector<double>> searchSeeds(TfEncoding& encoding, std::size_t n,
+                                             const LinearBaseline& lin, const EditRequest& req) {
+    const auto population = std::size_t(req.optimizerSettings.population);
+    std::vector<std::vector<double>> seeds{encoding.linearGenome(lin.weights)};
+    auto alone = [&](std::size_t k) {
+        std::vector<double> unit(n, 0.0);
+        unit[k] = 1.0;
+        return encoding.linearGenome(unit);
+    };
+    for (std::size_t k = 0; k < n && seeds.size() < 1 + n; ++k) seeds.push_back(alone(k));
+    for (const auto& tf : req.warmStart)
+        if (seeds.size() < population) seeds.push_back(encoding.encode(tf));
+    // A source TF of several bands (skin and bone in one TF, or several widgets) holds several
+    // features; an edit often keeps or drops one of them whole, which no scaling of the TF
+    // reaches and mutation, one gene at a time, reaches slowly. So each band alone (and, with
+    // more than two, the TF without it) starts too. Measured on the sample's delete of the skin
+    // (skin and bone in one TF): energy 0.621 after its 30 generations, 0.650 without.
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::vector<double> whole = alone(k);
+        const auto bands = genomeBands(whole);
+        for (const auto& band : bands) {
+            if (seeds.size() + 2 > population / 2) break;
+            std::vector<double> only(whole.size(), 0.0), without = whole;
+            for (std::size_t g = band.first; g < band.second; ++g) {
+                only[g] = whole[g];
+                without[g] = 0.0;
+            }
+            seeds.push_back(std::move(only));
+            // With two bands, one without the other is the other alone.
+            if (bands.size() > 2) seeds.push_back(std::move(without));
+        }
+    }
+    return seeds;
+}
+
+/// Scores the found TF once more, keeping its image and each term's parts for the report.
+void scoreResult(EditProblem& problem, EditResult& result) {
+    VisibleWeights visible;
+    const auto value =
+        problem.evaluate(buildLut(result.tf, problem.domain()), 0, &result.image, &visible);
+    result.energy = value.energy;
+    result.imageEnergy = value.image;
+    result.visibilityEnergy = value.visibility;
+    result.smoothness = value.smoothness;
+    result.coherence = value.coherence;
+    const auto shares = problem.visibilityShares(visible);
+    for (std::size_t i = 0; i < value.similarity.size(); ++i) {
+        result.terms[i].similarity = value.similarity[i];
+        result.terms[i].presence = value.presence[i];
+        result.terms[i].visibilityShare = shares[i];
+    }
+}
+
 }  // namespace
 
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
@@ -58,8 +149,7 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     const int threads = resolveThreads(req.optimizerSettings.threads);
     EditProblem problem(volume, req);
     TfEncoding& encoding = problem.encoding();
-    const LutDomain& domain = problem.domain();
-    const auto& distinct = problem.distinctTfs();
+    const std::size_t n = problem.distinctTfs().size();
 
     EditResult result;
     result.metric = problem.spec().name();
@@ -67,75 +157,15 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     result.terms = problem.terms();
     result.sourceImages = problem.sourceImages();
     result.notes = problem.notes();
-
-    // Linear baseline on a weight grid over the distinct source TFs.
-    const std::size_t n = distinct.size();
-    const int steps = linearSteps(n, req.linearSteps);
-    long grid = 1;
-    for (std::size_t k = 0; k < n; ++k) grid *= steps;
-    std::vector<double> gridEnergy(grid);
     std::vector<Lut> scratch(threads);
-    auto weightsOf = [&](long index) {
-        std::vector<double> w(n);
-        for (std::size_t k = 0; k < n; ++k, index /= steps)
-            w[k] = double(index % steps) / (steps - 1);
-        return w;
-    };
-    parallelFor(threads, threads, [&](int worker) {
-        for (long i = worker; i < grid; i += threads) {
-            buildLut(encoding.linearTf(weightsOf(i)), domain, scratch[worker]);
-            gridEnergy[i] = problem.evaluate(scratch[worker]).energy;
-        }
-    });
-    const long bestIndex =
-        std::min_element(gridEnergy.begin(), gridEnergy.end()) - gridEnergy.begin();
-    result.linearEvaluations = grid;
-    LinearBaseline& lin = result.linear;
-    lin.weights = weightsOf(bestIndex);
-    lin.tf = encoding.linearTf(lin.weights);
-    {
-        VisibleWeights visible;
-        const auto value = problem.evaluate(buildLut(lin.tf, domain), 0, &lin.image, &visible);
-        lin.energy = value.energy;
-        lin.similarity = value.similarity;
-        lin.visibilityShares = problem.visibilityShares(visible);
-    }
+    result.linear =
+        linearBaseline(problem, req.linearSteps, threads, scratch, result.linearEvaluations);
 
-    // The genetic search, seeded with the best linear combination and each source alone.
-    encoding.adoptLinear(lin.weights);
+    // The genetic search, in the encoding widened to hold the best linear combination.
+    encoding.adoptLinear(result.linear.weights);
     Problem search;
     search.bounds = encoding.bounds();
-    search.seeds.push_back(encoding.linearGenome(lin.weights));
-    for (std::size_t k = 0; k < n && search.seeds.size() < 1 + n; ++k) {
-        std::vector<double> unit(n, 0.0);
-        unit[k] = 1.0;
-        search.seeds.push_back(encoding.linearGenome(unit));
-    }
-    for (const auto& tf : req.warmStart)
-        if (search.seeds.size() < std::size_t(req.optimizerSettings.population))
-            search.seeds.push_back(encoding.encode(tf));
-    // A source TF of several bands (skin and bone in one TF, or several widgets) holds several
-    // features; an edit often keeps or drops one of them whole, which no scaling of the TF
-    // reaches and mutation, one gene at a time, reaches slowly. So each band alone (and, with
-    // more than two, the TF without it) starts too. Measured on the sample's delete of the skin
-    // (skin and bone in one TF): energy 0.621 after its 30 generations, 0.650 without.
-    for (std::size_t k = 0; k < n; ++k) {
-        std::vector<double> unit(n, 0.0);
-        unit[k] = 1.0;
-        const std::vector<double> whole = encoding.linearGenome(unit);
-        const auto bands = genomeBands(whole);
-        for (const auto& band : bands) {
-            if (search.seeds.size() + 2 > std::size_t(req.optimizerSettings.population) / 2) break;
-            std::vector<double> only(whole.size(), 0.0), without = whole;
-            for (std::size_t g = band.first; g < band.second; ++g) {
-                only[g] = whole[g];
-                without[g] = 0.0;
-            }
-            search.seeds.push_back(std::move(only));
-            // With two bands, one without the other is the other alone.
-            if (bands.size() > 2) search.seeds.push_back(std::move(without));
-        }
-    }
+    search.seeds = searchSeeds(encoding, n, result.linear, req);
     search.sampleInitial = [&](std::mt19937_64& rng) {
         std::uniform_real_distribution<double> u(0.0, 1.0);
         std::vector<double> w(n);
@@ -143,37 +173,25 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
         return encoding.linearGenome(w);
     };
     search.energy = [&](std::span<const double> genome, int worker) {
-        buildLut(encoding.decode(genome), domain, scratch[worker]);
+        buildLut(encoding.decode(genome), problem.domain(), scratch[worker]);
         return problem.evaluate(scratch[worker]).energy;
     };
     OptimizerSettings settings = req.optimizerSettings;
     settings.threads = threads;
     auto optimizer = makeOptimizer(req.optimizer);
     result.optimizer = optimizer->name();
-    const auto searchStart = Clock::now();
     ProgressCallback progress = onProgress;
     if (onBestTf)
         progress = [&](const Progress& p) {
             if (!p.best.empty()) onBestTf(encoding.decode(p.best));
             return onProgress ? onProgress(p) : true;
         };
+    const auto searchStart = Clock::now();
     const Result found = optimizer->minimize(search, settings, progress);
     result.searchSeconds = since(searchStart);
 
     result.tf = encoding.decode(found.best);
-    VisibleWeights visible;
-    const auto value = problem.evaluate(buildLut(result.tf, domain), 0, &result.image, &visible);
-    result.energy = value.energy;
-    result.imageEnergy = value.image;
-    result.visibilityEnergy = value.visibility;
-    result.smoothness = value.smoothness;
-    result.coherence = value.coherence;
-    const auto shares = problem.visibilityShares(visible);
-    for (std::size_t i = 0; i < value.similarity.size(); ++i) {
-        result.terms[i].similarity = value.similarity[i];
-        result.terms[i].presence = value.presence[i];
-        result.terms[i].visibilityShare = shares[i];
-    }
+    scoreResult(problem, result);
     result.generations = found.generations;
     result.evaluations = found.evaluations;
     result.bestPerGeneration = found.bestPerGeneration;

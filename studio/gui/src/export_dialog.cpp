@@ -20,7 +20,7 @@
 #include "studio_model.h"
 #include "tfs/core/error.h"
 #include "tfs/export/pipeline.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 #include "timeline_model.h"
 #include "worker_priority.h"
 

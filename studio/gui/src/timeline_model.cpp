@@ -4,7 +4,7 @@
 
 #include "qt_image.h"
 #include "studio_model.h"
-#include "tfs/timeline/export.h"
+#include "tfs/timeline/durations.h"
 
 namespace tfs::gui {
 

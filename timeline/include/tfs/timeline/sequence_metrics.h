@@ -10,7 +10,6 @@
 
 #include "tfs/core/color.h"
 #include "tfs/core/image.h"
-#include "tfs/timeline/plot.h"
 #include "tfs/timeline/tween.h"
 
 namespace tfs::timeline {

@@ -13,6 +13,7 @@
 #include "tfs/core/image.h"
 #include "tfs/optimize/optimizer.h"
 #include "tfs/render/renderer.h"
+#include "tfs/timeline/cache_key.h"
 #include "tfs/timeline/project.h"
 
 namespace tfs::timeline {
@@ -131,8 +132,5 @@ RenderSettings renderSettings(const Animation& animation);
 /// renders the same), so that it seeds the blend's genome and interpolates widget by widget
 /// with the solved frames. 1D TFs are returned unchanged.
 TransferFunction blendForm(const Keyframe& p1, const Keyframe& p2, bool second);
-
-/// FNV-1a 64 of the text, as 16 hex digits.
-std::string contentHash(const std::string& text);
 
 }  // namespace tfs::timeline

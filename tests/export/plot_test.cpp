@@ -1,10 +1,10 @@
 // The labelled line plots: tick values, and that the labels and legend are drawn where the
 // layout puts them.
-#include "tfs/timeline/plot.h"
+#include "tfs/export/plot.h"
 
 #include <gtest/gtest.h>
 
-namespace tfs::timeline {
+namespace tfs::video {
 namespace {
 
 TEST(Plot, NiceTicksAreRoundStepsCoveringTheRange) {
@@ -49,4 +49,4 @@ TEST(Plot, DrawsLabelsTicksAndALegend) {
 }
 
 }  // namespace
-}  // namespace tfs::timeline
+}  // namespace tfs::video

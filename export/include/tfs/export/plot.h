@@ -8,7 +8,7 @@
 
 #include "tfs/core/image.h"
 
-namespace tfs::timeline {
+namespace tfs::video {
 
 /// One curve: values at x = xStart, xStart + 1, ...; `label` goes into the legend (none when
 /// empty). Colours are 8-bit RGB.
@@ -35,4 +35,4 @@ Image plot(const std::vector<PlotSeries>& series, const PlotAxes& axes, int widt
 /// Evenly spaced "nice" tick values covering [lo, hi] with about `count` intervals.
 std::vector<double> niceTicks(double lo, double hi, int count);
 
-}  // namespace tfs::timeline
+}  // namespace tfs::video

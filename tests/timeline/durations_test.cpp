@@ -1,11 +1,9 @@
-// Display durations of an exported animation and the run options the command line builds.
-#include "tfs/timeline/export.h"
+// Display durations of an exported animation.
+#include "tfs/timeline/durations.h"
 
 #include <gtest/gtest.h>
 
 #include <numeric>
-
-#include "tfs/core/error.h"
 
 namespace tfs::timeline {
 namespace {
@@ -20,7 +18,7 @@ Sequence frames(int keyEvery, int count) {
     return s;
 }
 
-TEST(Export, DurationsAddHoldsAndTheFisheyeKeepsTheTotal) {
+TEST(Durations, AddHoldsAndTheFisheyeKeepsTheTotal) {
     Animation a;
     a.fps = 10;
     a.keyframes.resize(3);
@@ -35,26 +33,6 @@ TEST(Export, DurationsAddHoldsAndTheFisheyeKeepsTheTotal) {
     EXPECT_NEAR(std::accumulate(warped.begin(), warped.end(), 0.0), 1.9, 1e-12);
     EXPECT_GT(warped[8], warped[7]);  // the focus keyframe gets longer than its neighbour
     EXPECT_GT(warped[7], warped[6]);
-}
-
-TEST(Export, RunOptionsRejectBadFlags) {
-    RunChoices c;
-    c.outDir = "out";
-    EXPECT_EQ(runOptions(c, {}).tween.cacheDir, std::filesystem::path("out") / ".cache");
-    c.method = "cubic";
-    EXPECT_THROW(runOptions(c, {}), InputError);
-    c.method = "linear";
-    EXPECT_EQ(*runOptions(c, {}).method, TweenMethod::Linear);
-    c.method = "ot";
-    EXPECT_EQ(*runOptions(c, {}).method, TweenMethod::OptimalTransport);
-    EXPECT_EQ(runOptions(c, {}).pace, Pace::Alpha);
-    c.pace = "even";
-    EXPECT_EQ(runOptions(c, {}).pace, Pace::Even);
-    c.pace = "bogus";
-    EXPECT_THROW(runOptions(c, {}), InputError);
-    c.pace = "alpha";
-    c.coherence = -1;
-    EXPECT_THROW(runOptions(c, {}), InputError);
 }
 
 }  // namespace

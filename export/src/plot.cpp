@@ -1,4 +1,4 @@
-#include "tfs/timeline/plot.h"
+#include "tfs/export/plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "tfs/text/font.h"
 
-namespace tfs::timeline {
+namespace tfs::video {
 
 using Rgb8 = std::array<std::uint8_t, 3>;
 
@@ -157,4 +157,4 @@ Image plot(const std::vector<PlotSeries>& series, const PlotAxes& axes, int widt
     return img;
 }
 
-}  // namespace tfs::timeline
+}  // namespace tfs::video
