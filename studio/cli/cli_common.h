@@ -76,6 +76,15 @@ Clipping parseClipping(const std::string& crop, const std::vector<std::string>& 
 /// naming --crop.
 void validateClipping(const Clipping& clipping, const Volume& volume);
 
+/// `--threads N`, the same on every command that has it: 0 = all cores, at most 1024 (CLI11
+/// refuses other values before anything runs). `threads` is an int or an optional<int>.
+template <class Threads>
+CLI::Option* addThreadsOption(CLI::App& sub, Threads& threads,
+                              const std::string& what = "Worker threads") {
+    return sub.add_option("--threads", threads, what + " (0 = all cores)")
+        ->check(CLI::Range(0, 1024));
+}
+
 /// Runs `check`; an InputError it throws is re-thrown prefixed with the flag it came from.
 template <class F>
 void flagged(const std::string& flag, F&& check) {

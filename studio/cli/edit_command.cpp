@@ -47,8 +47,6 @@ void run(const EditArgs& a) {
         throw InputError("--generations must lie between 0 and 100000");
     if (a.population && (*a.population < 2 || *a.population > 10000))
         throw InputError("--population must lie between 2 and 10000");
-    if (a.threads && (*a.threads < 0 || *a.threads > 1024))
-        throw InputError("--threads must lie between 0 (all cores) and 1024");
     EditSpec spec = loadEditSpec(a.spec, a.size);
     EditRequest& req = spec.request;
     if (a.seed) req.optimizerSettings.seed = *a.seed;
@@ -126,8 +124,7 @@ void addEditCommand(CLI::App& app) {
     sub->add_option("--final-size", args->finalSize, "Size of target.png (default 512)");
     sub->add_option("--generations", args->generations, "Generation limit");
     sub->add_option("--population", args->population, "Population size");
-    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-        ->check(CLI::Range(0, 1024));
+    addThreadsOption(*sub, args->threads);
     sub->add_option("--metric", args->metric,
                     "Energy: a metric (edge, contour, contour-paper, ssim, hybrid), optionally "
                     "+visibility and +smooth; default " +

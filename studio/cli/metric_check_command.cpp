@@ -44,8 +44,7 @@ void addMetricCheckCommand(CLI::App& app) {
         "Energy to check (repeatable; default: every metric alone and " + defaultEnergy() + ")");
     sub->add_option("--json", a->json, "Also write every check as JSON here");
     sub->add_option("--images", a->images, "Write each case's candidates, labelled, here");
-    sub->add_option("--threads", a->threads, "Render threads (0 = all cores)")
-        ->check(CLI::Range(0, 1024));
+    addThreadsOption(*sub, a->threads, "Render threads");
     sub->callback([a] { run(*a); });
 }
 

@@ -78,8 +78,7 @@ void addRenderCommand(CLI::App& app) {
     sub->add_option("--size", args->size, "Image size: N or WxH (default 512)");
     sub->add_option("--background", args->background, "Background r,g,b in 0..1 or #rrggbb");
     sub->add_option("--samples-per-voxel", args->samples, "Ray samples per voxel (default 2)");
-    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-        ->check(CLI::Range(0, 1024));
+    addThreadsOption(*sub, args->threads);
     sub->add_flag("--cached", args->cached,
                   "Use the cached fast path (same image within tolerance)");
     sub->add_flag("--no-shading", args->noShading, "Turn gradient shading off");

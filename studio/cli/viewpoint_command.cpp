@@ -123,8 +123,7 @@ void addViewpointCommand(CLI::App& app) {
     sub->add_option("--columns", a->columns, "Sheet columns (default 8)");
     sub->add_option("--show", a->show, "Ranked views printed (default 5)");
     sub->add_option("--samples-per-voxel", a->samples, "Ray samples per voxel for the sheet");
-    sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)")
-        ->check(CLI::Range(0, 1024));
+    addThreadsOption(*sub, a->threads);
     sub->add_flag("--json", a->json, "Machine-readable output (every candidate, ranked)");
     a->volumeOptions.add(*sub);
     sub->callback([a] { run(*a); });

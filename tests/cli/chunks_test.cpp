@@ -11,13 +11,10 @@ namespace {
 
 using nlohmann::json;
 
-class ChunksCli : public CliTest {
+class ChunksCli : public SphereCliTest {
   protected:
     void SetUp() override {
-        CliTest::SetUp();
-        sphere();
-        tf("a.json", kInteriorTf);
-        tf("b.json", kEdgeTf);
+        SphereCliTest::SetUp();
         // 7 frames: keyframe, 2 linear in-betweens, keyframe, 2 similarity ones, keyframe.
         const json p = {
             {"version", 1},

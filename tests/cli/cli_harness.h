@@ -157,4 +157,16 @@ class CliTest : public ::testing::Test {
     int runs_ = 0;
 };
 
+/// The sphere phantom with its two TFs (a.json opaque inside, b.json the edge shell): what the
+/// edit, tween, chunk and farm tests start from.
+class SphereCliTest : public CliTest {
+  protected:
+    void SetUp() override {
+        CliTest::SetUp();
+        sphere();
+        tf("a.json", kInteriorTf);
+        tf("b.json", kEdgeTf);
+    }
+};
+
 }  // namespace tfs::test

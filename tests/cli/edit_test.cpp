@@ -10,15 +10,8 @@ namespace {
 
 using nlohmann::json;
 
-class EditTest : public CliTest {
+class EditTest : public SphereCliTest {
   protected:
-    void SetUp() override {
-        CliTest::SetUp();
-        sphere();
-        tf("a.json", kInteriorTf);
-        tf("b.json", kEdgeTf);
-    }
-
     // A fuse of the two phantom TFs at 64 px, 3 generations of 10: about a second.
     json spec() const {
         return {{"volume", "sphere.nhdr"},

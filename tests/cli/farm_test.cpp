@@ -11,13 +11,10 @@ namespace {
 
 using nlohmann::json;
 
-class FarmCli : public CliTest {
+class FarmCli : public SphereCliTest {
   protected:
     void SetUp() override {
-        CliTest::SetUp();
-        sphere();
-        tf("a.json", kInteriorTf);
-        tf("b.json", kEdgeTf);
+        SphereCliTest::SetUp();
         const json p = {
             {"version", 1},
             {"volume", "sphere.nhdr"},

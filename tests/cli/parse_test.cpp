@@ -34,6 +34,22 @@ TEST_F(ParseTest, NonNumericOptionValue) {
                    "--azimuth", dir_ / "out.png");
 }
 
+// One --threads rule on every command that has it (issue 17: `--threads -5` ran).
+TEST_F(ParseTest, ThreadsOutsideZeroTo1024IsRefusedByEveryCommand) {
+    const std::string volume = quote(sphere()), tfFile = quote(tf("a.json", kInteriorTf));
+    const auto out = dir_ / "out.png";
+    for (const char* bad : {"-5", "1025", "two"}) {
+        SCOPED_TRACE(bad);
+        const std::string t = std::string(" --threads ") + bad;
+        expectBadInput(run("render " + volume + " --tf " + tfFile + " -o " + quote(out) + t),
+                       "--threads", out);
+        expectBadInput(run("viewpoint " + volume + " --tf " + tfFile + t), "--threads");
+        expectBadInput(run("metric-check" + t), "--threads");
+        expectBadInput(run("edit " + quote(dir_ / "spec.json") + " -o " + quote(dir_ / "e") + t),
+                       "--threads");
+    }
+}
+
 TEST_F(ParseTest, HelpAndVersionSucceed) {
     const RunResult help = run("--help");
     EXPECT_EQ(help.exitCode, 0);

@@ -10,15 +10,8 @@ namespace {
 
 using nlohmann::json;
 
-class TweenCliTest : public CliTest {
+class TweenCliTest : public SphereCliTest {
   protected:
-    void SetUp() override {
-        CliTest::SetUp();
-        sphere();
-        tf("a.json", kInteriorTf);
-        tf("b.json", kEdgeTf);
-    }
-
     static json project(const std::string& method = "linear", int frames = 4) {
         return {{"version", 1},
                 {"volume", "sphere.nhdr"},

@@ -7,31 +7,17 @@
 #include <sstream>
 
 #include "tfs/core/error.h"
+#include "tfs/core/vec3.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/project.h"
 
 namespace tfs::timeline {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec rotate(const Vec& v, const Vec& axis, double degrees) {  // Rodrigues' formula, unit axis
-    const double a = degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
-    const double d = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-    const Vec x{axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
-                axis[0] * v[1] - axis[1] * v[0]};
-    return {v[0] * c + x[0] * s + axis[0] * d * (1 - c),
-            v[1] * c + x[1] * s + axis[1] * d * (1 - c),
-            v[2] * c + x[2] * s + axis[2] * d * (1 - c)};
-}
-
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using Vec = Vec3;
 
 Vec unitAxis(const Vec& axis) {
-    const double len = std::sqrt(dot(axis, axis));
+    const double len = length(axis);
     if (!std::isfinite(len) || !(len > 1e-12))
         throw InputError("turntable axis must be a non-zero vector of finite numbers");
     return {axis[0] / len, axis[1] / len, axis[2] / len};

@@ -4,27 +4,10 @@
 #include <numbers>
 
 #include "tfs/core/error.h"
+#include "tfs/core/vec3.h"
 
 namespace tfs {
-namespace {
-
-using Vec = std::array<double, 3>;
-
-Vec rotate(const Vec& v, const Vec& axis, double degrees) {  // Rodrigues' formula
-    const double a = degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
-    const double d = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-    const Vec x{axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
-                axis[0] * v[1] - axis[1] * v[0]};
-    return {v[0] * c + x[0] * s + axis[0] * d * (1 - c),
-            v[1] * c + x[1] * s + axis[1] * d * (1 - c),
-            v[2] * c + x[2] * s + axis[2] * d * (1 - c)};
-}
-
-Vec cross(const Vec& a, const Vec& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-}  // namespace
+using Vec = Vec3;
 
 CameraFrame makeFrame(const Camera& camera, const Vec& centre, double radius) {
     if (!std::isfinite(camera.azimuth) || !std::isfinite(camera.elevation) ||

@@ -6,22 +6,13 @@
 #include <numbers>
 
 #include "tfs/core/error.h"
+#include "tfs/core/vec3.h"
 
 namespace tfs {
 namespace {
 
-using Vec = std::array<double, 3>;
+using Vec = Vec3;
 
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec normalised(Vec v) {
-    const double n = std::sqrt(dot(v, v));
-    if (n > 0)
-        for (double& c : v) c /= n;
-    return v;
-}
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 // A patient-frame (LPS) vector in the volume's voxel frame: its components along each axis.

@@ -6,21 +6,13 @@
 #include <numbers>
 
 #include "tfs/core/error.h"
+#include "tfs/core/vec3.h"
 
 namespace tfs::io_detail {
 
 namespace {
 
-using Vec = std::array<double, 3>;
-
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec minus(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec normalised(Vec v) {
-    const double n = std::sqrt(dot(v, v));
-    if (n > 1e-12)
-        for (double& c : v) c /= n;
-    return v;
-}
+using Vec = Vec3;
 
 std::string mm(double v) {
     char t[32];
