@@ -33,7 +33,7 @@ void run(const CompareArgs& a) {
                              timeline::TweenMethod::Similarity);
     LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
-    run.options.tween.keepGoing = [] { return !interrupted(); };
+    watchTween(run.options.tween, a.choices.quiet);
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;
     timeline::SequenceOptions& options = run.options;

@@ -26,7 +26,7 @@ struct ExportArgs {
     std::string project, out, cache, frames;
     ExportFlags video;
     int workers = 0;
-    bool quiet = false, assemble = false;
+    bool assemble = false;
     RunChoices choices;
 };
 
@@ -70,7 +70,7 @@ void run(ExportArgs& a) {
 
     LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
-    run.options.tween.keepGoing = [] { return !interrupted(); };
+    watchTween(run.options.tween, a.choices.quiet);
     // A piece needs the frames' TFs only (it renders its frames itself, at the export size);
     // an assembly solves nothing either.
     run.options.tween.images = !chunked;
@@ -83,7 +83,8 @@ void run(ExportArgs& a) {
     // is only the video's frame rate, so a faster rate repeats frames and keeps the timing.
     if (enc.fps == 0) enc.fps = animation.fps;
     if (!a.choices.noCache) run.options.tween.cacheDir = cache;
-    if (!a.quiet) std::fprintf(stderr, "tweening %zu segments\n", animation.segments.size());
+    if (!a.choices.quiet)
+        std::fprintf(stderr, "tweening %zu segments\n", animation.segments.size());
     const timeline::Sequence sequence =
         timeline::tweenAnimation(run.volume, animation, run.options);
 
@@ -95,7 +96,7 @@ void run(ExportArgs& a) {
     s.pipeline.workers = a.workers;
     s.cacheOnly = a.assemble;
     if (range) {
-        s.pipeline.progress = progressPrinter(a.quiet, "rendering");
+        s.pipeline.progress = progressPrinter(a.choices.quiet, "rendering");
         const video::FrameRangeStats st = video::renderFrameRange(run.volume, animation, sequence,
                                                                   range->first, range->second, s);
         std::printf("%s: frames %d-%d of 0-%zu (%d rendered, %d from the frame cache), %.1f s\n",
@@ -104,10 +105,10 @@ void run(ExportArgs& a) {
         return;
     }
     const std::vector<double> durations = timeline::frameDurations(animation, sequence);
-    s.pipeline.progress = progressPrinter(a.quiet, "encoding");
+    s.pipeline.progress = progressPrinter(a.choices.quiet, "encoding");
     // A killed earlier export left its partial video beside OUT: it is of no use (its frames
     // are in the cache), so it goes.
-    if (video::removeStaleTemporaries(out, std::chrono::minutes(10)) > 0 && !a.quiet)
+    if (video::removeStaleTemporaries(out, std::chrono::minutes(10)) > 0 && !a.choices.quiet)
         std::fprintf(stderr, "removed the partial video of an earlier, interrupted export\n");
     const video::ExportStats st =
         video::exportVideo(run.volume, animation, sequence, durations, out, s);
@@ -137,7 +138,6 @@ void addExportCommand(CLI::App& app) {
                   "Encode from the caches alone, rendering and solving nothing")
         ->excludes(frames);
     addMethodFlag(*sub, c);
-    sub->add_flag("-q,--quiet", a->quiet, "No progress on stderr");
     addTweenFlags(*sub, c);
     sub->callback([a] { run(*a); });
 }

@@ -21,6 +21,7 @@ struct RunChoices {
     std::optional<int> generations, population;
     double coherence = 0.0;
     bool noWarmStart = false, literalTargets = false, noCache = false, monotonePacing = false;
+    bool quiet = false;  ///< no progress on stderr
 };
 
 /// Options for a run: the cache in cacheDir, else OUTDIR/.cache, unless noCache. Throws InputError

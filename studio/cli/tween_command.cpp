@@ -25,7 +25,7 @@ void run(const TweenArgs& a) {
         return solveSegments(a.project, a.choices, a.segments.segments, std::nullopt);
     LoadedRun run = loadRun(a.project, a.choices);
     printNotices(run.notices);
-    run.options.tween.keepGoing = [] { return !interrupted(); };
+    watchTween(run.options.tween, a.choices.quiet);
     const timeline::Animation& animation = run.animation;
     const PreparedVolume& volume = run.volume;
     const timeline::SequenceOptions& options = run.options;

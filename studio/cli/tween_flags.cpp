@@ -1,6 +1,9 @@
 #include "tween_flags.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "cli_common.h"
@@ -23,6 +26,39 @@ void addTweenFlags(CLI::App& sub, RunChoices& c) {
     sub.add_flag("--literal-targets", c.literalTargets,
                  "Aim at S = alpha (the paper) instead of the reachable range");
     sub.add_flag("--no-cache", c.noCache, "Neither read nor write OUTDIR/.cache");
+    sub.add_flag("-q,--quiet", c.quiet, "No progress on stderr");
+}
+
+void watchTween(timeline::TweenOptions& options, bool quiet) {
+    options.keepGoing = [] { return !interrupted(); };
+    if (quiet) return;
+    // On a terminal one line updates in place (at most 5 times a second); in a log, a line per
+    // solved in-between.
+    struct Shown {
+        int solved = -1;
+        double at = -1;
+    };
+    auto shown = std::make_shared<Shown>();
+    const bool tty = isatty(fileno(stderr));
+    options.onProgress = [tty, shown](const timeline::TweenProgress& p) {
+        char eta[48] = "ETA after the first in-between";
+        if (p.eta >= 0) std::snprintf(eta, sizeof eta, "ETA %.0f s", p.eta);
+        const bool solvedOne = p.solved != shown->solved;
+        if (tty) {
+            if (!solvedOne && p.elapsed - shown->at < 0.2) return;
+            std::fprintf(stderr,
+                         "\rtween: segment %d/%d, in-between %d/%d, generation %d/%d, %3.0f %%, "
+                         "%.0f s, %s   ",
+                         p.segment + 1, p.segments, p.inBetween, p.inBetweens, p.generation,
+                         p.maxGenerations, 100 * p.fraction, p.elapsed, eta);
+            if (p.solved == p.toSolve) std::fprintf(stderr, "\n");
+        } else if (solvedOne && p.solved > 0) {
+            std::fprintf(stderr, "tween: %d/%d in-betweens solved, %.0f %%, %.0f s, %s\n", p.solved,
+                         p.toSolve, 100 * p.fraction, p.elapsed, eta);
+        }
+        shown->solved = p.solved;
+        shown->at = p.elapsed;
+    };
 }
 
 void addMethodFlag(CLI::App& sub, RunChoices& c) {
@@ -67,7 +103,7 @@ void solveSegments(const std::string& project, const RunChoices& choices, const 
                                            std::to_string(count - 1));
     // Before the search, not after it.
     prepareCacheFolder(cache, choices.cacheDir.empty() ? "-o" : "--cache");
-    run.options.tween.keepGoing = [] { return !interrupted(); };
+    watchTween(run.options.tween, choices.quiet);
     if (method) run.options.method = method;
     const auto tweens =
         timeline::tweenSegments(run.volume, run.animation, run.options, first, last);

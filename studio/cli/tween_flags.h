@@ -11,8 +11,11 @@
 namespace tfs::cli {
 
 /// Registers --pace, --monotone-pacing, --seed, --generations, --population, --coherence,
-/// --no-warm-start, --literal-targets and --no-cache on `sub`, filling `choices`.
+/// --no-warm-start, --literal-targets, --no-cache and -q/--quiet on `sub`, filling `choices`.
 void addTweenFlags(CLI::App& sub, RunChoices& choices);
+/// Ctrl+C cancels the tween, and unless `quiet` its progress goes to stderr: a line updated in
+/// place on a terminal, a line per solved in-between in a log.
+void watchTween(timeline::TweenOptions& options, bool quiet);
 /// Registers --method (linear, ot or similarity: overrides every segment's method) for `tween` and
 /// `export`; `compare` runs them all.
 void addMethodFlag(CLI::App& sub, RunChoices& choices);

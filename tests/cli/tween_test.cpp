@@ -35,6 +35,26 @@ class TweenCliTest : public SphereCliTest {
     static constexpr const char* kTinyGa = " --generations 2 --population 8 --seed 2";
 };
 
+// Issue 12: a similarity tween tells its progress per in-between (a log gets one line each,
+// with an ETA once the first is solved); --quiet says nothing.
+TEST_F(TweenCliTest, SimilarityTweenReportsEachInBetweenWithAnEta) {
+    const fs::path file = writeProject(project("similarity", 4));
+    const RunResult r =
+        run("tween " + quote(file) + " -o " + quote(dir_ / "out") + " --no-cache" + kTinyGa);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (int i = 1; i <= 3; ++i)
+        EXPECT_NE(r.err.find("tween: " + std::to_string(i) + "/3 in-betweens solved"),
+                  std::string::npos)
+            << r.err;
+    EXPECT_NE(r.err.find("100 %"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("ETA 0 s"), std::string::npos) << r.err;
+    EXPECT_EQ(lineCount(r.err), 3) << r.err;
+    const RunResult quiet =
+        run("tween " + quote(file) + " -o " + quote(dir_ / "quiet") + " --no-cache -q" + kTinyGa);
+    ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "");
+}
+
 TEST_F(TweenCliTest, LinearTweenWritesFramesTfsDurationsAndMetrics) {
     const fs::path out = dir_ / "out";
     const RunResult r = run("tween " + quote(writeProject(project())) + " -o " + quote(out));

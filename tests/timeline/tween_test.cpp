@@ -88,6 +88,45 @@ TEST_F(TweenTest, SimilarityFramesFollowTheirTargetsAndTheCacheIsHitOnASecondRun
     EXPECT_FALSE(third.cacheHit);
 }
 
+// Issue 12: progress moves per generation and per in-between across the run's segments, and the
+// ETA appears once an in-between is solved.
+TEST_F(TweenTest, ProgressAdvancesPerGenerationAndInBetweenAcrossSegments) {
+    Animation an = animation(TweenMethod::Similarity, 3);
+    an.keyframes = {a, b, a, b};
+    an.segments = {{TweenMethod::Similarity, 3, Easing::Linear},
+                   {TweenMethod::Linear, 4, Easing::Linear},
+                   {TweenMethod::Similarity, 2, Easing::Linear}};
+    SequenceOptions o;
+    o.tween = options();
+    std::vector<TweenProgress> seen;
+    o.tween.onProgress = [&](const TweenProgress& p) { seen.push_back(p); };
+    (void)tweenAnimation(volume, an, o);
+    ASSERT_FALSE(seen.empty());
+    // Three similarity in-betweens in all (2 + 1); the linear segment is no work.
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+        SCOPED_TRACE(i);
+        EXPECT_EQ(seen[i].toSolve, 3);
+        EXPECT_EQ(seen[i].segments, 3);
+        EXPECT_EQ(seen[i].maxGenerations, 4);
+        if (i > 0) {
+            EXPECT_GE(seen[i].fraction, seen[i - 1].fraction);
+            EXPECT_GE(seen[i].solved, seen[i - 1].solved);
+            EXPECT_GE(seen[i].elapsed, seen[i - 1].elapsed);
+        }
+        EXPECT_EQ(seen[i].eta < 0, seen[i].solved == 0);
+    }
+    // Reports within the first in-between's search, not only at its end.
+    EXPECT_GT(seen[1].fraction, 0.0);
+    EXPECT_LT(seen[1].fraction, 1.0 / 3.0 + 1e-12);
+    EXPECT_EQ(seen.front().segment, 0);
+    EXPECT_EQ(seen.back().segment, 2);
+    EXPECT_EQ(seen.back().inBetween, 1);
+    EXPECT_EQ(seen.back().inBetweens, 1);
+    EXPECT_EQ(seen.back().solved, 3);
+    EXPECT_DOUBLE_EQ(seen.back().fraction, 1.0);
+    EXPECT_DOUBLE_EQ(seen.back().eta, 0.0);
+}
+
 TEST_F(TweenTest, SequenceMetricsOfALinearTween) {
     const Sequence seq = tweenAnimation(volume, animation(TweenMethod::Linear, 4), {});
     ASSERT_EQ(seq.frames.size(), 5u);

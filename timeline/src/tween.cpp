@@ -2,6 +2,7 @@
 // warm start, coherence reference and monotonicity bound are the frame before it.
 #include "tfs/timeline/tween.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,32 @@
 namespace tfs::timeline {
 
 using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// `p`, one segment's progress (its counts within the segment), as part of a run begun at
+/// `runStart` in which `solvedBefore` in-betweens were done before this segment and `toSolve`
+/// are to be solved in all.
+TweenProgress restate(TweenProgress p, int segment, int segments, int solvedBefore, int toSolve,
+                      Clock::time_point runStart) {
+    // The in-between being searched counts by its generations (an upper bound on its share:
+    // the stall rule often stops it early).
+    const double current = p.inBetween > p.solved && p.maxGenerations > 0
+                               ? std::min(1.0, double(p.generation) / p.maxGenerations)
+                               : 0.0;
+    p.segment = segment;
+    p.segments = segments;
+    p.solved += solvedBefore;
+    p.toSolve = toSolve;
+    p.elapsed = std::chrono::duration<double>(Clock::now() - runStart).count();
+    p.fraction = toSolve > 0 ? std::min(1.0, (p.solved + current) / toSolve) : 1.0;
+    p.eta = p.solved > 0 ? p.elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
+    return p;
+}
+
+}  // namespace
 
 RenderSettings renderSettings(const Animation& animation) {
     RenderSettings s;
@@ -172,11 +199,22 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
     TransferFunction prevTf = blendForm(p1, p2, false);
     double prevS1 = 1.0, prevS2 = out.floor2;
     Image prevImage = k1;
-    const ProgressCallback keepGoing = [&](const Progress&) {
+    // Progress within this segment; tweenAnimation and tweenSegments restate it for the run.
+    TweenProgress progress;
+    progress.inBetweens = progress.toSolve = n - 1;
+    progress.maxGenerations = options.optimizer.maxGenerations;
+    auto report = [&] {
+        if (options.onProgress) options.onProgress(restate(progress, 0, 1, 0, n - 1, start));
+    };
+    const ProgressCallback keepGoing = [&](const Progress& p) {
+        progress.generation = p.generation;
+        report();
         return !options.keepGoing || options.keepGoing();
     };
     for (int i = 1; i < n; ++i) {
         if (options.keepGoing && !options.keepGoing()) throw Cancelled();
+        progress.inBetween = i;
+        progress.generation = 0;
         Frame f = frameAt(i);
         const double a1 = 1.0 - f.alpha, a2 = f.alpha;
         if (options.mapTargets) {
@@ -230,6 +268,8 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
         prevTf = f.tf;
         prevImage = f.image;
         out.inBetweens.push_back(std::move(f));
+        progress.solved = i;
+        report();
     }
 
     if (!cacheFile.empty()) {
@@ -259,14 +299,44 @@ int sequenceLength(const Animation& animation) {
 
 namespace {
 
-/// Segment s with the run's method override applied, tweened as tweenAnimation does.
-SegmentTween tweenOne(const PreparedVolume& volume, const Animation& animation,
-                      const SequenceOptions& options, std::size_t s, const TweenOptions& tween) {
+Segment effectiveSegment(const Animation& animation, const SequenceOptions& options,
+                         std::size_t s) {
     Segment seg = animation.segments[s];
     if (options.method) seg.method = *options.method;
+    return seg;
+}
+
+/// A run's progress across its segments: the in-betweens solved before the current segment.
+struct RunProgress {
+    int segments = 0, toSolve = 0, solvedBefore = 0;
+    Clock::time_point start = Clock::now();
+
+    RunProgress(const Animation& animation, const SequenceOptions& options, int first, int last)
+        : segments(last - first + 1) {
+        for (int s = first; s <= last; ++s) {
+            const Segment seg = effectiveSegment(animation, options, static_cast<std::size_t>(s));
+            if (seg.method == TweenMethod::Similarity) toSolve += seg.frames - 1;
+        }
+    }
+};
+
+/// Segment s with the run's method override applied, tweened as tweenAnimation does; its
+/// progress restated for the run (the `index`th of the run's segments).
+SegmentTween tweenOne(const PreparedVolume& volume, const Animation& animation,
+                      const SequenceOptions& options, std::size_t s, const TweenOptions& tween,
+                      RunProgress& run, int index) {
+    const Segment seg = effectiveSegment(animation, options, s);
+    TweenOptions t = tween;
+    if (tween.onProgress)
+        t.onProgress = [&](const TweenProgress& p) {
+            tween.onProgress(
+                restate(p, index, run.segments, run.solvedBefore, run.toSolve, run.start));
+        };
     try {
-        return tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1], seg,
-                            animation.camera, renderSettings(animation), tween);
+        SegmentTween out = tweenSegment(volume, animation.keyframes[s], animation.keyframes[s + 1],
+                                        seg, animation.camera, renderSettings(animation), t);
+        if (seg.method == TweenMethod::Similarity) run.solvedBefore += seg.frames - 1;
+        return out;
     } catch (const InputError& e) {
         if (!tween.cacheOnly) throw;
         // Which segment is missing matters more to the reader than the cache file's name.
@@ -287,9 +357,11 @@ std::vector<SegmentTween> tweenSegments(const PreparedVolume& volume, const Anim
                                          std::to_string(count - 1));
     TweenOptions tween = options.tween;
     tween.images = false;
+    RunProgress run(animation, options, first, last);
     std::vector<SegmentTween> out;
     for (int s = first; s <= last; ++s)
-        out.push_back(tweenOne(volume, animation, options, static_cast<std::size_t>(s), tween));
+        out.push_back(tweenOne(volume, animation, options, static_cast<std::size_t>(s), tween, run,
+                               s - first));
     return out;
 }
 
@@ -317,10 +389,10 @@ Sequence tweenAnimation(const PreparedVolume& volume, const Animation& animation
         return f;
     };
     seq.frames.push_back(keyframe(0, 0, 0, animation.segments.at(0).frames));
+    RunProgress run(animation, options, 0, static_cast<int>(animation.segments.size()) - 1);
     for (std::size_t s = 0; s < animation.segments.size(); ++s) {
-        Segment seg = animation.segments[s];
-        if (options.method) seg.method = *options.method;
-        SegmentTween t = tweenOne(volume, animation, options, s, tween);
+        const Segment seg = effectiveSegment(animation, options, s);
+        SegmentTween t = tweenOne(volume, animation, options, s, tween, run, static_cast<int>(s));
         if (options.pace == Pace::Even) {
             PacingOptions pacing;
             if (options.monotonePacing) pacing.metric = options.tween.metric;

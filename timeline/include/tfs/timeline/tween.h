@@ -18,6 +18,18 @@
 
 namespace tfs::timeline {
 
+/// Where a tween run is, for a progress display (TweenOptions::onProgress). Only similarity
+/// in-betweens count as work: linear and ot ones take milliseconds.
+struct TweenProgress {
+    int segment = 0, segments = 1;           ///< the segment being solved (0-based), of the run's
+    int inBetween = 0, inBetweens = 0;       ///< 1-based, of that segment's
+    int generation = 0, maxGenerations = 0;  ///< of that in-between's search
+    int solved = 0, toSolve = 0;  ///< similarity in-betweens finished, and in the whole run
+    double fraction = 0;          ///< of the run's work done, 0..1
+    double elapsed = 0;           ///< seconds since the run began
+    double eta = -1;              ///< seconds left, from the in-betweens solved; -1 until one is
+};
+
 struct TweenOptions {
     std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
     OptimizerSettings optimizer;             ///< per in-between frame
@@ -36,6 +48,9 @@ struct TweenOptions {
     /// Asked before every in-between and between the generations of its search; false cancels
     /// (tweenSegment throws Cancelled, writing nothing to the cache). Empty = never cancelled.
     std::function<bool()> keepGoing;
+    /// Told after every generation of every similarity in-between and when each is done, on the
+    /// thread that tweens. Empty = no reports.
+    std::function<void(const TweenProgress&)> onProgress;
     /// Identity of the volume in the cache key (e.g. path, size and mtime of the file).
     std::string volumeKey;
     /// false: frames that need no render to be made (keyframes, linear and ot in-betweens, cache
