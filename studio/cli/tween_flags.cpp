@@ -18,7 +18,7 @@ void addTweenFlags(CLI::App& sub, RunChoices& c) {
     sub.add_flag("--monotone-pacing", c.monotonePacing,
                  "Even pacing keeps S to the keyframes monotone (less even)");
     sub.add_option("--seed", c.seed, "GA seed (default 1)");
-    sub.add_option("--generations", c.generations, "GA generations per frame (default 100)");
+    sub.add_option("--generations", c.generations, "GA generations per in-between (default 25)");
     sub.add_option("--population", c.population, "GA population (default 50)");
     sub.add_option("--coherence", c.coherence,
                    "Pull towards the previous frame's TF (default 0: off)");

@@ -32,7 +32,15 @@ struct TweenProgress {
 
 struct TweenOptions {
     std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
-    OptimizerSettings optimizer;             ///< per in-between frame
+    /// Per in-between frame: the edit's GA capped at 25 generations. Each in-between starts
+    /// from the frame before it, so its search needs far fewer than an edit's: on the sample's
+    /// skin -> bone segment 25 generations gave non-uniformity 0.243 against 0.252 with 100
+    /// (15: 0.285, 20: 0.268), in 45 % of the CPU time (docs/benchmarks.md, Tweening).
+    OptimizerSettings optimizer = [] {
+        OptimizerSettings s;
+        s.maxGenerations = 25;
+        return s;
+    }();
     /// Target S_k = floor_k + a_k (1 - floor_k), floor_k = S of the other keyframe against k;
     /// false = the paper's literal targets S_k = a_k.
     bool mapTargets = true;
