@@ -4,7 +4,7 @@ tfs_add_module(core PUBLIC_DEPS Threads::Threads
 tfs_add_module(text PUBLIC_DEPS tfs_core PRIVATE_DEPS Freetype::Freetype)
 tfs_add_module(tf PUBLIC_DEPS tfs_core PRIVATE_DEPS nlohmann_json::nlohmann_json)
 tfs_add_module(io PUBLIC_DEPS tfs_core PRIVATE_DEPS ${VTK_LIBRARIES} gdcmMSFF ZLIB::ZLIB)
-tfs_add_module(render PUBLIC_DEPS tfs_core tfs_tf)
+tfs_add_module(render PUBLIC_DEPS tfs_core tfs_tf tfs_text)
 tfs_add_module(similarity PUBLIC_DEPS tfs_core PRIVATE_DEPS opencv_core opencv_imgproc)
 tfs_add_module(optimize PUBLIC_DEPS tfs_core)
 tfs_add_module(selection PUBLIC_DEPS tfs_core tfs_render tfs_tf PRIVATE_DEPS opencv_core opencv_imgproc)

@@ -40,6 +40,12 @@ int captionFontHeight(int height) {
     return std::max(9, band * 6 / 10);
 }
 
+int overlayBottomRows(const OverlaySettings& settings, int width, int height) {
+    if (settings.captions) return height - captionBand(width, height).top;
+    if (settings.progressBar) return height - progressBand(width, height).top;
+    return 0;
+}
+
 void drawCaption(Image& image, const Caption& caption, const text::Font& font) {
     const double a = std::clamp(caption.opacity, 0.0, 1.0);
     if (caption.text.empty() || a <= 0) return;

@@ -260,6 +260,9 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
             captions[j] = {text, opacity};
         }
     std::vector<std::optional<text::Font>> fonts(static_cast<std::size_t>(workers));
+    std::vector<std::optional<text::Font>> annotationFonts(fonts.size());
+    Annotations annotations = settings.overlay.annotations;
+    annotations.bottomMargin = overlayBottomRows(settings.overlay, render.width, render.height);
     std::atomic<int> reused{0};
 
     const FrameMaker make = [&](int j, int w) {
@@ -282,6 +285,11 @@ ExportStats exportVideo(const PreparedVolume& volume, const timeline::Animation&
             auto& font = fonts[static_cast<std::size_t>(w)];
             if (!font) font.emplace(captionFontHeight(image.height));
             drawCaption(image, captions[static_cast<std::size_t>(j)], *font);
+        }
+        if (annotations.any()) {  // for this frame's camera: a moving one keeps them right
+            auto& font = annotationFonts[static_cast<std::size_t>(w)];
+            if (!font) font.emplace(annotationFontHeight(image.width, image.height));
+            drawAnnotations(image, volume.volume(), f.camera, annotations, *font);
         }
         return image;
     };

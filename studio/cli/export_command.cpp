@@ -1,4 +1,5 @@
-// `tfstudio-cli export PROJECT.json -o OUT.mp4 [--codec ...] [--size WxH] [--captions]`: tweens
+// `tfstudio-cli export PROJECT.json -o OUT.mp4 [--codec ...] [--size WxH] [--captions]
+// [--orientation-marker] [--scale-bar] [--burn-in FIELDS]`: tweens
 // an animation project (with the timeline's tween cache), renders every frame at the export size
 // (through the frame cache) and encodes the video (docs/export.md). In pieces, for a farm
 // (docs/farm.md): `--frames A-B` renders only those frames into the cache, `--assemble` encodes
@@ -76,6 +77,9 @@ void run(ExportArgs& a) {
     run.options.tween.images = !chunked;
     run.options.tween.cacheOnly = a.assemble;
     timeline::Animation& animation = run.animation;
+    // Patient fields are read (from the DICOM) only when --burn-in asks, and only for a video.
+    const Annotations annotations =
+        range ? Annotations{} : a.video.annotations.annotations(animation.volume, "");
     if (range && range->second >= timeline::sequenceLength(animation))
         throw InputError("--frames", a.frames + " is outside the project's frames 0-" +
                                          std::to_string(timeline::sequenceLength(animation) - 1));
@@ -91,7 +95,12 @@ void run(ExportArgs& a) {
     s.encoder = enc;
     if (!a.choices.noCache) s.cacheDir = cache / "frames";
     s.volumeKey = run.options.tween.volumeKey;
-    s.overlay = {a.video.captions, a.video.progressBar};
+    s.overlay = {a.video.captions, a.video.progressBar, annotations};
+    if (annotations.any()) {
+        std::vector<Camera> cameras;
+        for (const timeline::Frame& f : sequence.frames) cameras.push_back(f.camera);
+        AnnotationFlags::printNotices(run.volume.volume(), cameras, annotations);
+    }
     s.pipeline.workers = a.workers;
     s.cacheOnly = a.assemble;
     if (range) {

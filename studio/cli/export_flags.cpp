@@ -19,9 +19,11 @@ void ExportFlags::add(CLI::App& sub) {
     sub.add_flag("--vfr", vfr, "Variable frame rate: one encoded frame per frame");
     sub.add_flag("--captions", captions, "Burn in each keyframe's label");
     sub.add_flag("--progress-bar", progressBar, "A thin timeline bar along the bottom");
+    annotations.add(sub);
 }
 
 video::EncoderSettings ExportFlags::encoder(const std::string& out) const {
+    annotations.check();
     video::EncoderSettings enc;
     if (!codec.empty()) {
         enc.codec = video::parseCodec(codec, "--codec");
@@ -60,6 +62,8 @@ std::vector<std::string> ExportFlags::args() const {
     if (vfr) a.emplace_back("--vfr");
     if (captions) a.emplace_back("--captions");
     if (progressBar) a.emplace_back("--progress-bar");
+    const std::vector<std::string> more = annotations.args();
+    a.insert(a.end(), more.begin(), more.end());
     return a;
 }
 

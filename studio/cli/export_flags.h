@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "annotation_flags.h"
 #include "tfs/export/video_encoder.h"
 
 namespace tfs::cli {
@@ -15,11 +16,13 @@ struct ExportFlags {
     std::optional<int> crf;
     std::optional<double> fps;
     bool vfr = false, captions = false, progressBar = false;
+    AnnotationFlags annotations;  ///< --orientation-marker, --scale-bar, --burn-in
 
-    /// Registers --codec, --crf, --preset, --fps, --size, --vfr, --captions, --progress-bar.
+    /// Registers --codec, --crf, --preset, --fps, --size, --vfr, --captions, --progress-bar and
+    /// the annotation flags.
     void add(CLI::App& sub);
     /// The encoder settings for `out` (the codec from its extension without --codec); fps 0 =
-    /// the project's. Throws InputError naming the flag.
+    /// the project's. Checks the annotation flags too. Throws InputError naming the flag.
     [[nodiscard]] video::EncoderSettings encoder(const std::string& out) const;
     /// The flags as command-line arguments (only those given).
     [[nodiscard]] std::vector<std::string> args() const;

@@ -1,8 +1,11 @@
 // `tfstudio-cli render VOLUME [--tf TF.json | --preset NAME] [camera] [--size 256|WxH]
-// [--crop ...] [--clip ...] [--cap] -o OUT.png`.
+// [--crop ...] [--clip ...] [--cap] [--orientation-marker] [--scale-bar] [--burn-in FIELDS]
+// -o OUT.png`.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
+#include "annotation_flags.h"
 #include "cli_common.h"
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
@@ -21,6 +24,7 @@ struct RenderArgs {
     int threads = 0;
     VolumeOptions volumeOptions;
     CameraOptions camera;
+    AnnotationFlags overlays;
 };
 
 void run(const RenderArgs& a) {
@@ -34,6 +38,7 @@ void run(const RenderArgs& a) {
     settings.shading.enabled = !a.noShading;
     settings.clipping = parseClipping(a.crop, a.clips, a.cap);
     a.camera.check();
+    a.overlays.check();
     if (!a.tf.empty() && !a.preset.empty()) throw InputError("give --tf or --preset, not both");
     if (!a.preset.empty()) flagged("--preset", [&] { (void)makePreset(a.preset, Volume{}); });
     // Read everything and check the output folder before the (long) render.
@@ -41,6 +46,9 @@ void run(const RenderArgs& a) {
     checkWritable(a.output);
     Volume volume = a.volumeOptions.load(a.volume);
     validateClipping(settings.clipping, volume);
+    const Annotations overlays = a.overlays.annotations(a.volume, a.volumeOptions.series);
+    std::optional<text::Font> font;  // before the render: a missing font must not cost one
+    if (overlays.any()) font.emplace(annotationFontHeight(w, h));
     if (a.tf.empty()) {
         const std::string name = a.preset.empty() ? defaultPresetName(volume) : a.preset;
         if (a.preset.empty())
@@ -56,6 +64,10 @@ void run(const RenderArgs& a) {
         image = cache.render(tf);
     } else {
         image = render(prepared, tf, camera, settings);
+    }
+    if (overlays.any()) {
+        AnnotationFlags::printNotices(prepared.volume(), {camera}, overlays);
+        drawAnnotations(image, prepared.volume(), camera, overlays, *font);
     }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -90,6 +102,7 @@ void addRenderCommand(CLI::App& app) {
     sub->add_flag("--cap", args->cap, "Shade the cut surfaces with the cut's normal");
     args->camera.add(*sub);
     args->volumeOptions.add(*sub);
+    args->overlays.add(*sub);
     sub->callback([args] { run(*args); });
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // What is burned into a presentation frame: a caption naming the keyframe on screen (fading over
-// the in-betweens next to it) and a thin timeline progress bar along the bottom edge.
+// the in-betweens next to it), a thin timeline progress bar along the bottom edge, and the
+// clinical annotations (tfs/render/annotations.h) drawn for each frame's own camera.
 #include <string>
 #include <vector>
 
 #include "tfs/core/image.h"
+#include "tfs/render/annotations.h"
 #include "tfs/text/font.h"
 #include "tfs/timeline/tween.h"
 
@@ -13,7 +15,14 @@ namespace tfs::video {
 struct OverlaySettings {
     bool captions = false;
     bool progressBar = false;
+    /// Orientation letters, scale bar, burned-in lines; their bottom margin is set per frame
+    /// above the caption and progress bands.
+    Annotations annotations;
 };
+
+/// Rows at the bottom the captions and the progress bar take for these settings (where the
+/// annotations must not draw).
+int overlayBottomRows(const OverlaySettings& settings, int width, int height);
 
 /// The caption of one frame: the label of the keyframe nearest in its segment, fully opaque on
 /// the keyframe itself and fading out towards the segment's middle (the next label fades in).
