@@ -5,6 +5,9 @@
 
 #include "cli_harness.h"
 #include "dicom_series_writer.h"
+#include "tfs/core/views.h"
+#include "tfs/io/volume_io.h"
+#include "tfs/render/annotations.h"
 
 namespace tfs::test {
 namespace {
@@ -170,6 +173,79 @@ TEST_F(DicomCli, WithoutATfTheMatchingPresetAndTheAnteriorViewAreUsed) {
     const fs::path bad = dir_ / "bad.png";
     expectBadInput(run("render " + quote(input) + " --preset ct-brain -o " + quote(bad)),
                    "--preset: unknown preset 'ct-brain'", bad);
+}
+
+}  // namespace
+}  // namespace tfs::test
+
+namespace tfs::test {
+namespace {
+
+TEST_F(DicomCli, BurnInDrawsOnlyTheNamedFieldsAndNoFileCarriesThemAsText) {
+    const fs::path input = series("ct", 4);
+    fs::create_directories(dir_ / "out");
+    const std::string base = "render " + quote(input) + " --preset ct-bone --size 128 -o ";
+    const fs::path plainPng = dir_ / "out" / "plain.png", namedPng = dir_ / "out" / "named.png";
+    RunResult r = run(base + quote(plainPng));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = run(base + quote(namedPng) + " --burn-in name");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);  // drawn as pixels, never written as text
+    // The name as people write it, drawn at the top left by the library; nothing else changed.
+    const Volume volume = loadVolume(input);
+    Image expected = readPng(plainPng);
+    Annotations a;
+    a.burnIn = {"Name: Testperson, Jane"};
+    drawAnnotations(expected, volume, viewCamera(volume, NamedView::Anterior), a,
+                    text::Font(annotationFontHeight(128, 128)));
+    const Image named = readPng(namedPng);
+    EXPECT_EQ(expected.rgb, named.rgb);
+    EXPECT_NE(readPng(plainPng).rgb, named.rgb);
+
+    // All four fields, in a video too: still no byte of any output or log holds them.
+    const fs::path skin = sourceDir() / "samples/tf/ct-skin.json";
+    writeText(dir_ / "project.json", R"({"version": 1, "volume": "ct", "size": [48, 48],
+        "fps": 10, "keyframes": [{"tf": ")" +
+                                         skin.string() + R"("}, {"tf": ")" + skin.string() + R"("}],
+        "segments": [{"method": "linear", "frames": 2}]})");
+    r = run("render " + quote(input) + " --size 64 --burn-in name,id,birthdate,accession -o " +
+            quote(dir_ / "out" / "all.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+    const std::string exportBase =
+        "export " + quote(dir_ / "project.json") + " -q --preset ultrafast --no-cache -o ";
+    r = run(exportBase + quote(dir_ / "out" / "burned.mp4") + " --burn-in name,id,birthdate");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+    r = run(exportBase + quote(dir_ / "out" / "plain-frames") + " --codec png");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = run(exportBase + quote(dir_ / "out" / "named-frames") + " --codec png --burn-in id");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectNoPhi(dir_, input, r);
+    const Image plainFrame = readPng(dir_ / "out" / "plain-frames" / "frame_00000.png");
+    const Image idFrame = readPng(dir_ / "out" / "named-frames" / "frame_00000.png");
+    int top = 0, below = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x)
+            (y < 14 ? top : below) += plainFrame.pixel(x, y)[0] != idFrame.pixel(x, y)[0];
+    EXPECT_GT(top, 10);
+    EXPECT_EQ(below, 0);
+}
+
+TEST_F(DicomCli, BurnInOfAnUnknownFieldOrOfAFileWithoutPatientFieldsIsBadInput) {
+    const fs::path input = series("ct", 3);
+    const fs::path png = dir_ / "out.png";
+    expectBadInput(run("render " + quote(input) + " --burn-in name,ssn -o " + quote(png)),
+                   "--burn-in: unknown field 'ssn'", png);
+    const fs::path nrrd = dir_ / "sphere.nhdr";
+    writeNhdr(dir_, "sphere", tfs::test::sphere(16, 5.0));
+    expectBadInput(run("render " + quote(nrrd) + " --burn-in name -o " + quote(png)),
+                   "is not DICOM: it holds no patient fields", png);
+    const fs::path mp4 = dir_ / "out.mp4";
+    writeText(dir_ / "p.json", R"({"version": 1, "volume": "sphere.nhdr", "size": 32,
+        "keyframes": [{"tf": "a.json"}, {"tf": "a.json"}], "segments": [{"frames": 2}]})");
+    expectBadInput(run("export " + quote(dir_ / "p.json") + " --burn-in birth -o " + quote(mp4)),
+                   "--burn-in: unknown field 'birth'", mp4);
 }
 
 }  // namespace

@@ -215,6 +215,16 @@ TEST(Annotations, LettersAndBurnInAreDrawnWhereAsked) {
     drawAnnotations(text, v, anterior, burn, font);
     EXPECT_GT(bright(text, 0, 0, 120, 25), 20);
     EXPECT_EQ(bright(text, 0, 30, 200, 200), 0);
+    // With the letters, the lines start below the top letter's row: a long one cannot hide it.
+    burn.burnIn = {"Name: a long name across the top letter"};
+    burn.orientationMarker = true;
+    Image both(200, 200);
+    drawAnnotations(both, v, anterior, burn, font);
+    const int row = 4 + font.measure("M").height() + 1;
+    for (int y = 0; y < row; ++y)
+        for (int x = 0; x < 200; ++x)
+            ASSERT_EQ(both.pixel(x, y)[0], letters.pixel(x, y)[0]) << x << "," << y;
+    EXPECT_GT(bright(both, 0, row, 200, row + 20), 20);
 }
 
 }  // namespace

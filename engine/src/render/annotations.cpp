@@ -152,7 +152,8 @@ void drawAnnotations(Image& image, const Volume& volume, const Camera& camera,
             outlined(image, font, (x0 + x1) / 2, y0 - 2 - m.descent - 1, text, text::Align::Center);
         }
     }
-    int baseline = margin + m.ascent;
+    // Below the top letter's row when there is one: a long line would run into it.
+    int baseline = margin + m.ascent + (annotations.orientationMarker ? m.height() + 2 : 0);
     for (const std::string& line : annotations.burnIn) {
         outlined(image, font, margin, baseline, line, text::Align::Left);
         baseline += m.height() + 2;
