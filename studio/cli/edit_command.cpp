@@ -59,6 +59,7 @@ void run(const EditArgs& a) {
 
     const Volume loaded = loadVolume(spec.volume);
     printNotices(loaded);
+    if (const std::string n = resolveNamedViews(spec, loaded); !n.empty()) printNotices({n});
     validate(req.render.clipping, loaded, a.spec + ": clipping");
     const PreparedVolume volume(loaded);
     const std::filesystem::path out = a.outDir;

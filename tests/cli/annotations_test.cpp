@@ -12,20 +12,7 @@ namespace {
 
 class AnnotationCli : public CliTest {
   protected:
-    /// The sphere phantom with a patient frame: voxel axes left, anterior, superior (RAS-like
-    /// flips of y, so the frame is not the identity).
-    fs::path oriented() {
-        const Volume v = tfs::test::sphere(24, 7.0, 1000.0f, 0.0f, {1.5, 1.0, 2.0});
-        writeNhdr(dir_, "ball", v);
-        const fs::path header = dir_ / "ball.nhdr";
-        std::string text = readText(header);
-        const std::string spacings = "spacings: 1.5 1 2\n";
-        text.replace(text.find(spacings), spacings.size(),
-                     "space: left-anterior-superior\n"
-                     "space directions: (1.5,0,0) (0,1,0) (0,0,2)\n");
-        writeText(header, text);
-        return header;
-    }
+    fs::path oriented() { return writeOrientedBall(dir_); }
     /// Pixels where the two images differ.
     static int differing(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
         int n = 0;

@@ -74,6 +74,19 @@ inline fs::path writeNhdr(const fs::path& dir, const std::string& name, const Vo
     return header;
 }
 
+/// dir/ball.nhdr: a ball (radius 7 voxels of 24, spacing 1.5, 1, 2 mm) with a patient frame:
+/// voxel axes left, anterior, superior (not the identity in LPS).
+inline fs::path writeOrientedBall(const fs::path& dir) {
+    writeNhdr(dir, "ball", tfs::test::sphere(24, 7.0, 1000.0f, 0.0f, {1.5, 1.0, 2.0}));
+    const fs::path header = dir / "ball.nhdr";
+    std::string text = readText(header);
+    const std::string spacings = "spacings: 1.5 1 2\n";
+    text.replace(text.find(spacings), spacings.size(),
+                 "space: left-anterior-superior\nspace directions: (1.5,0,0) (0,1,0) (0,0,2)\n");
+    writeText(header, text);
+    return header;
+}
+
 /// A 1D TF in ParaView preset form. The first is opaque red inside the phantom sphere (value
 /// 1000 in 0), the second a green shell on its 1-voxel edge ramp.
 inline const char* kInteriorTf =

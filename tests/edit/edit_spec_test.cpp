@@ -93,3 +93,60 @@ TEST_F(EditSpecTest, RejectsBadInputWithOneLineNamingTheProblem) {
 
 }  // namespace
 }  // namespace tfs
+
+namespace tfs {
+namespace {
+
+TEST_F(EditSpecTest, CamerasTakeNamedViewsResolvedAgainstTheVolume) {
+    EditSpec spec = parse(
+        R"({"op":"fuse","sources":[{"tf":"a.json"},{"tf":"b.json","camera":{"view":"left"}}]},
+           {"op":"delete","tf":"a.json","remove_rect":[0,0,10,10],"camera":{"view":"P","zoom":2}})",
+        R"(, "camera": {"view": "anterior", "zoom": 1.4})");
+    ASSERT_TRUE(spec.view);
+    EXPECT_EQ(*spec.view, NamedView::Anterior);
+    ASSERT_EQ(spec.sourceViews.size(), 2u);
+    EXPECT_EQ(spec.sourceViews[0].operation, 0u);
+    EXPECT_EQ(spec.sourceViews[0].source, 1u);
+    EXPECT_EQ(spec.sourceViews[1].operation, 1u);
+    EXPECT_EQ(spec.sourceViews[1].view, NamedView::Posterior);
+    // A RAS volume, whose views differ from the identity frame's.
+    Volume ras;
+    ras.orientationKnown = true;
+    ras.axes = {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+    EXPECT_EQ(resolveNamedViews(spec, ras), "");
+    const EditRequest& req = spec.request;
+    Camera zoomed;
+    zoomed.zoom = 1.4;
+    const Camera front = viewCamera(ras, NamedView::Anterior, zoomed);
+    EXPECT_DOUBLE_EQ(req.camera.azimuth, front.azimuth);
+    EXPECT_DOUBLE_EQ(req.camera.elevation, front.elevation);
+    EXPECT_DOUBLE_EQ(req.camera.roll, front.roll);
+    EXPECT_EQ(req.camera.zoom, 1.4);
+    EXPECT_FALSE(req.operations[0].sources[0].camera);  // none given: the target view
+    const Camera left = viewCamera(ras, NamedView::Left);
+    EXPECT_DOUBLE_EQ(req.operations[0].sources[1].camera->azimuth, left.azimuth);
+    EXPECT_DOUBLE_EQ(req.operations[0].sources[1].camera->roll, left.roll);
+    EXPECT_EQ(req.operations[1].sources[0].camera->zoom, 2);
+    EXPECT_DOUBLE_EQ(req.operations[1].sources[0].camera->azimuth,
+                     viewCamera(ras, NamedView::Posterior).azimuth);
+    // Without a patient frame: the notice.
+    EditSpec plain = parse(R"({"op":"fuse","sources":[{"tf":"a.json"}]})",
+                           R"(, "camera": {"view": "superior"})");
+    Volume unknown;
+    unknown.source = "v.nhdr";
+    EXPECT_NE(resolveNamedViews(plain, unknown).find("no patient orientation"), std::string::npos);
+}
+
+TEST_F(EditSpecTest, AnUnknownViewNamesTheFieldPath) {
+    expectError(
+        R"({"op":"fuse","sources":[{"tf":"a.json"},{"tf":"b.json","camera":{"view":"top"}}]})",
+        "spec.json: operations[0].sources[1].camera.view: unknown view 'top'");
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})",
+                "spec.json: camera.view: unknown view 'frontal'",
+                R"(, "camera": {"view": "frontal"})");
+    expectError(R"({"op":"fuse","sources":[{"tf":"a.json"}]})", "camera.view: must be a view name",
+                R"(, "camera": {"view": 3})");
+}
+
+}  // namespace
+}  // namespace tfs

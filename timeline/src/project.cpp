@@ -151,18 +151,6 @@ Camera parseCamera(const json& j, const std::string& what, const std::string& fi
     return c;
 }
 
-// A camera track's key: angles only for now (its named views would need the volume's frame at
-// every key, which the tracks do not resolve yet).
-Camera parseCamera(const json& j, const std::string& what, const std::string& field) {
-    std::optional<NamedView> view;
-    const Camera c = parseCamera(j, what, field, view);
-    if (view)
-        throw InputError(what, field +
-                                   ".view: named views work in keyframes and the project's "
-                                   "camera, not yet in the camera track (give the angles)");
-    return c;
-}
-
 // Indices and counts: whole numbers only (a 1.5 would be truncated to 1 without a word).
 std::vector<int> wholeNumbers(const json& object, const char* key, const std::string& what,
                               const std::string& field) {
@@ -350,8 +338,9 @@ void parseTracks(const json& t, const std::string& what, Animation& a) {
             key.easing = keyEasing(keys[k], what, field);
             // A key without a camera continues the previous one: turned by its turntable, or
             // as it was.
-            if (keys[k].contains("camera")) {
-                key.camera = parseCamera(keys[k]["camera"], what, field + ".camera");
+            key.continues = !keys[k].contains("camera");
+            if (!key.continues) {
+                key.camera = parseCamera(keys[k]["camera"], what, field + ".camera", key.view);
             } else if (k == 0) {
                 key.camera = a.camera;
             } else {
@@ -405,6 +394,21 @@ std::string resolveNamedViews(Animation& animation, const Volume& volume) {
             kf.camera = viewCamera(volume, *kf.view, *kf.camera);
             used = true;
         }
+    // In order: a key without a camera of its own continues the (resolved) one before it.
+    std::vector<CameraKey>& keys = animation.tracks.camera;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        CameraKey& key = keys[k];
+        if (key.view) {
+            key.camera = viewCamera(volume, *key.view, key.camera);
+            used = true;
+        } else if (key.continues) {
+            const CameraKey* prev = k > 0 ? &keys[k - 1] : nullptr;
+            key.camera = !prev             ? animation.camera
+                         : prev->turntable ? rotateCamera(prev->camera, prev->turntable->axis,
+                                                          prev->turntable->degrees)
+                                           : prev->camera;
+        }
+    }
     return used ? viewFrameNotice(volume) : std::string();
 }
 
@@ -511,8 +515,9 @@ std::string serializeProject(const Animation& a, const std::filesystem::path& fo
     if (!a.tracks.camera.empty()) {
         json keys = json::array();
         for (const CameraKey& c : a.tracks.camera) {
-            json key{
-                {"time", c.time}, {"camera", cameraJson(c.camera)}, {"easing", toString(c.easing)}};
+            json key{{"time", c.time},
+                     {"camera", cameraJson(c.camera, c.view)},
+                     {"easing", toString(c.easing)}};
             if (c.turntable)
                 key["turntable"] = {{"axis", c.turntable->axis}, {"degrees", c.turntable->degrees}};
             keys.push_back(key);

@@ -65,8 +65,18 @@ class SpecReader {
         return p.is_absolute() ? p : base_ / p;
     }
 
-    Camera camera(const json& j, const std::string& where) const {
-        allowOnly(j, where, {"azimuth", "elevation", "roll", "zoom", "perspective", "view_angle"});
+    /// `view` is set for a named view (its angles are resolved against the volume later).
+    Camera camera(const json& j, const std::string& where, std::optional<NamedView>& view) const {
+        allowOnly(j, where,
+                  {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle"});
+        if (j.contains("view")) {
+            if (!j["view"].is_string()) fail(where + ".view", "must be a view name");
+            try {
+                view = parseNamedView(j["view"].get<std::string>());
+            } catch (const InputError& e) {
+                fail(where + ".view", e.what());
+            }
+        }
         Camera c;
         c.azimuth = number(j, "azimuth", where, 0);
         c.elevation = number(j, "elevation", where, 0);
@@ -102,7 +112,7 @@ class SpecReader {
     }
 
     EditSource source(const json& j, const std::string& where, const std::string& weightKey,
-                      EditRequest& req) const {
+                      EditRequest& req, std::optional<NamedView>& view) const {
         allowOnly(j, where, {"tf", weightKey, "rect", "mask", "camera", "label"});
         EditSource s;
         const auto tfPath = file(j, "tf", where);
@@ -116,11 +126,13 @@ class SpecReader {
             fail(where, "give 'rect' or 'mask', not both");
         if (j.contains("rect")) s.mask = rectangleMask(w, h, rect(j["rect"], where));
         if (j.contains("mask")) s.mask = mask(j, "mask", where, w, h);
-        if (j.contains("camera")) s.camera = camera(j["camera"], where + ".camera");
+        if (j.contains("camera")) s.camera = camera(j["camera"], where + ".camera", view);
         return s;
     }
 
-    EditOperation operation(const json& j, const std::string& where, EditRequest& req) const {
+    /// `views` gets (source index, view) for each source camera given as a named view.
+    EditOperation operation(const json& j, const std::string& where, EditRequest& req,
+                            std::vector<std::pair<std::size_t, NamedView>>& views) const {
         if (!j.is_object() || !j.contains("op") || !j["op"].is_string())
             fail(where, "needs \"op\": \"fuse\", \"blend\" or \"delete\"");
         const std::string op = j["op"];
@@ -130,10 +142,13 @@ class SpecReader {
             out.op = op == "fuse" ? EditOp::Fuse : EditOp::Blend;
             if (!j.contains("sources") || !j["sources"].is_array() || j["sources"].empty())
                 fail(where, "'sources' must be a non-empty array");
-            for (std::size_t i = 0; i < j["sources"].size(); ++i)
+            for (std::size_t i = 0; i < j["sources"].size(); ++i) {
+                std::optional<NamedView> view;
                 out.sources.push_back(source(j["sources"][i],
                                              where + ".sources[" + std::to_string(i) + "]",
-                                             op == "fuse" ? "vote" : "alpha", req));
+                                             op == "fuse" ? "vote" : "alpha", req, view));
+                if (view) views.emplace_back(i, *view);
+            }
             if (out.op == EditOp::Blend && out.sources.size() != 2)
                 fail(where, "a blend takes exactly two sources");
             return out;
@@ -159,7 +174,11 @@ class SpecReader {
             if (j.contains("keep_mask")) s.mask = invertMask(mask(j, "keep_mask", where, w, h));
             if (j.contains("keep_rect"))
                 s.mask = invertMask(rectangleMask(w, h, rect(j["keep_rect"], where)));
-            if (j.contains("camera")) s.camera = camera(j["camera"], where + ".camera");
+            if (j.contains("camera")) {
+                std::optional<NamedView> view;
+                s.camera = camera(j["camera"], where + ".camera", view);
+                if (view) views.emplace_back(0, *view);
+            }
             out.sources.push_back(std::move(s));
             return out;
         }
@@ -208,7 +227,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
     try {
         spec.volume = r.file(j, "volume", "");
         EditRequest& req = spec.request;
-        if (j.contains("camera")) req.camera = r.camera(j["camera"], "camera");
+        if (j.contains("camera")) req.camera = r.camera(j["camera"], "camera", spec.view);
         if (j.contains("size")) {
             const auto& s = j["size"];
             if (s.is_number_integer()) {
@@ -250,9 +269,12 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
             r.fail("tf_kind", "must be \"1d\" or \"2d\", got \"" + spec.tfKind + "\"");
         if (!j.contains("operations") || !j["operations"].is_array() || j["operations"].empty())
             r.fail("operations", "must be a non-empty array");
-        for (std::size_t i = 0; i < j["operations"].size(); ++i)
-            req.operations.push_back(
-                r.operation(j["operations"][i], "operations[" + std::to_string(i) + "]", req));
+        for (std::size_t i = 0; i < j["operations"].size(); ++i) {
+            std::vector<std::pair<std::size_t, NamedView>> views;
+            req.operations.push_back(r.operation(
+                j["operations"][i], "operations[" + std::to_string(i) + "]", req, views));
+            for (const auto& [source, view] : views) spec.sourceViews.push_back({i, source, view});
+        }
         if (j.contains("ga")) r.settings(j["ga"], req);
         for (const auto& op : req.operations)
             for (const auto& s : op.sources)
@@ -270,6 +292,17 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
         throw InputError(what, e.what());
     }
     return spec;
+}
+
+std::string resolveNamedViews(EditSpec& spec, const Volume& volume) {
+    if (!spec.hasNamedViews()) return {};
+    EditRequest& req = spec.request;
+    if (spec.view) req.camera = viewCamera(volume, *spec.view, req.camera);
+    for (const EditSpec::SourceView& v : spec.sourceViews) {
+        std::optional<Camera>& camera = req.operations[v.operation].sources[v.source].camera;
+        camera = viewCamera(volume, v.view, camera.value_or(Camera{}));
+    }
+    return viewFrameNotice(volume);
 }
 
 EditSpec loadEditSpec(const std::filesystem::path& path, std::optional<int> size) {

@@ -111,6 +111,9 @@ class SuiteReader {
         c.volume = text(j["edit"], "volume", where + ".edit");
         const EditSpec spec =
             parseEditSpec(j["edit"].dump(), base_, path_.string() + " (" + where + ".edit)");
+        // A suite's phantoms have no patient frame to resolve a view against.
+        if (spec.hasNamedViews())
+            fail(where + ".edit", "named views are not supported here (give the angles)");
         c.request = spec.request;
         if (c.volume.rfind("phantom:", 0) != 0) c.volume = spec.volume.string();
         const json& cands = j.value("candidates", json::object());

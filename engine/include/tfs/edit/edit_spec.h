@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "tfs/core/views.h"
 #include "tfs/edit/edit.h"
 
 namespace tfs {
@@ -14,11 +16,26 @@ struct EditSpec {
     std::filesystem::path volume;
     EditRequest request;  ///< with every TF and mask loaded
     std::string tfKind;   ///< "1d" or "2d"
+    /// Cameras given as a named view (`"camera": {"view": "anterior", "zoom": 1.2}`): their
+    /// angles come from the volume's patient frame, set by resolveNamedViews.
+    std::optional<NamedView> view;  ///< of request.camera
+    struct SourceView {
+        std::size_t operation = 0, source = 0;  ///< request.operations[operation].sources[source]
+        NamedView view{};
+    };
+    std::vector<SourceView> sourceViews;
+
+    [[nodiscard]] bool hasNamedViews() const { return view || !sourceViews.empty(); }
 };
 
+/// Sets the angles of every camera of `spec` given as a named view from `volume`'s patient frame
+/// (zoom and projection as written). Returns the fallback notice when a view was resolved on a
+/// volume without a frame (empty otherwise). Does not throw.
+std::string resolveNamedViews(EditSpec& spec, const Volume& volume);
+
 /// Reads and checks a spec. Throws InputError naming the spec (and the field) for invalid JSON,
-/// unknown ops or keys, missing files, out-of-range votes or alphas, masks that cannot be read,
-/// TFs of the wrong kind. Masks drawn at another size are scaled to the edit size.
+/// unknown ops or keys, unknown view names, missing files, out-of-range votes or alphas, masks that
+/// cannot be read, TFs of the wrong kind. Masks drawn at another size are scaled to the edit size.
 /// `size`, when given, replaces the spec's optimisation size before masks are scaled to it.
 EditSpec loadEditSpec(const std::filesystem::path& path, std::optional<int> size = {});
 

@@ -88,8 +88,9 @@ std::vector<double> keyTimes(const Animation& animation);
 double animationEnd(const Animation& animation);
 
 /// Sets the angles of every camera given as a named view from `volume`'s patient frame
-/// (zoom and projection as written). Returns the fallback notice when a view was resolved on a
-/// volume without a frame (empty otherwise). Does not throw.
+/// (zoom and projection as written): the project's, the keyframes' and the camera track's keys
+/// (and the keys that continue one of them). Returns the fallback notice when a view was resolved
+/// on a volume without a frame (empty otherwise). Does not throw.
 std::string resolveNamedViews(Animation& animation, const Volume& volume);
 
 /// Checks the structure: >= 2 keyframes, one segment per pair, frames in [1, kMaxSegmentFrames],

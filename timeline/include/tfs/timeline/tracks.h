@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tfs/core/camera.h"
+#include "tfs/core/views.h"
 #include "tfs/render/clipping.h"
 
 namespace tfs::timeline {
@@ -29,6 +30,12 @@ struct CameraKey {
     /// The stretch to the next key turns this key's camera about the axis (the next key's
     /// camera is then this one turned by the full angle); otherwise it orbits (lerp).
     std::optional<Turntable> turntable;
+    /// A named view (`"camera": {"view": "anterior", ...}`): the angles come from the volume's
+    /// patient frame, set by resolveNamedViews (project.h) once the volume is loaded.
+    std::optional<NamedView> view;
+    /// The key gave no camera: it continues the previous key's (turned by its turntable) or,
+    /// first, the project's; resolveNamedViews re-derives it after resolving views.
+    bool continues = false;
 };
 
 struct ClippingKey {
