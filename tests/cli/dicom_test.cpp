@@ -2,6 +2,7 @@
 // tags holding a known name. No output (images, videos, TFs, reports, projects, logs) carries
 // any of them; bad series are one line, exit 2, nothing written.
 #include <algorithm>
+#include <functional>
 
 #include "cli_harness.h"
 #include "dicom_series_writer.h"
@@ -246,6 +247,33 @@ TEST_F(DicomCli, BurnInOfAnUnknownFieldOrOfAFileWithoutPatientFieldsIsBadInput) 
         "keyframes": [{"tf": "a.json"}, {"tf": "a.json"}], "segments": [{"frames": 2}]})");
     expectBadInput(run("export " + quote(dir_ / "p.json") + " --burn-in birth -o " + quote(mp4)),
                    "--burn-in: unknown field 'birth'", mp4);
+}
+
+}  // namespace
+}  // namespace tfs::test
+
+namespace tfs::test {
+namespace {
+
+TEST_F(DicomCli, ACorruptSliceAmongGoodOnesIsNamed) {
+    // Cut inside its header (GDCM would abort), zeroed, or cut at an element's end (GDCM
+    // would skip it and the gap be resampled over): each is one line naming the file.
+    const std::string tf = quote(sourceDir() / "samples/tf/ct-skin.json");
+    const fs::path png = dir_ / "out.png";
+    const std::pair<std::function<void(const fs::path&)>, std::string> damage[] = {
+        {[](const fs::path& f) { fs::resize_file(f, 400); }, "DICOM file is truncated or corrupt"},
+        {[](const fs::path& f) { writeText(f, std::string(fs::file_size(f), '\0')); },
+         "named as DICOM but not a DICOM file GDCM can read"},
+        {[](const fs::path& f) { fs::resize_file(f, 150); },
+         "DICOM file is truncated or corrupt (it ends inside its meta header)"}};
+    int n = 0;
+    for (const auto& [cut, message] : damage) {
+        const fs::path d = series("s" + std::to_string(n++), 6);
+        cut(d / "slice-004.dcm");
+        expectBadInput(run("render " + quote(d) + " --tf " + tf + " -o " + quote(png)),
+                       "slice-004.dcm: " + message, png);
+        expectBadInput(run("info " + quote(d)), "slice-004.dcm: " + message);
+    }
 }
 
 }  // namespace

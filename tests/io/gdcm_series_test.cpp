@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 
@@ -256,6 +258,59 @@ TEST(GdcmSeriesErrors, BadSeriesAreOneLine) {
     const auto cutj = root / "cutj2k" / "slice-001.dcm";
     std::filesystem::resize_file(cutj, std::filesystem::file_size(cutj) / 2);
     test::expectInputError(root / "cutj2k", "slice-001.dcm: DICOM file is truncated");
+}
+
+}  // namespace
+}  // namespace tfs
+
+namespace tfs {
+namespace {
+
+// The size of a file's part before its pixel data: where a cut lands in the header.
+std::uintmax_t headerBytes(const std::filesystem::path& file) {
+    const std::string bytes = [&] {
+        std::ifstream in(file, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    // (7FE0,0010) in little or big endian.
+    const std::string le("\xe0\x7f\x10\x00", 4), be("\x7f\xe0\x00\x10", 4);
+    std::size_t at = bytes.rfind(le);
+    if (at == std::string::npos) at = bytes.rfind(be);
+    return at == std::string::npos ? bytes.size() : at;
+}
+
+TEST(GdcmSeriesErrors, ASliceCutAnywhereInItsHeaderIsNamedNotSkippedOrFatal) {
+    // GDCM aborts on some such files and skips others; either way a slice went missing without a
+    // word (the gap was resampled over). Every cut must be an InputError naming the file.
+    const auto root = test::scratchDir();
+    for (DicomSyntax syntax : {DicomSyntax::ExplicitLittle, DicomSyntax::ImplicitLittle,
+                               DicomSyntax::ExplicitBig, DicomSyntax::JpegLossless}) {
+        DicomSeriesSpec spec;
+        spec.depths = evenDepths(6, 2.0);
+        spec.syntax = syntax;
+        const auto good = root / ("good" + std::to_string(int(syntax)));
+        test::writeDicomSeries(good, spec, test::centredCtField());
+        ASSERT_NO_THROW((void)loadVolume(good));
+        const auto header = headerBytes(good / "slice-003.dcm");
+        ASSERT_GT(header, 300u);
+        for (std::uintmax_t cut = 0; cut < header; cut += 23) {
+            const auto dir = root / ("cut" + std::to_string(int(syntax)));
+            std::filesystem::remove_all(dir);
+            std::filesystem::copy(good, dir);
+            std::filesystem::resize_file(dir / "slice-003.dcm", cut);
+            SCOPED_TRACE("syntax " + std::to_string(int(syntax)) + ", cut at " +
+                         std::to_string(cut) + " of " + std::to_string(header));
+            test::expectInputError(dir, "slice-003.dcm: ");
+        }
+    }
+    // Overwritten with garbage of the same size, or its preamble and marker zeroed.
+    DicomSeriesSpec spec;
+    spec.depths = evenDepths(6, 2.0);
+    const auto junk = root / "junk";
+    test::writeDicomSeries(junk, spec, test::centredCtField());
+    std::string bytes(std::filesystem::file_size(junk / "slice-002.dcm"), '\0');
+    std::ofstream(junk / "slice-002.dcm", std::ios::binary | std::ios::trunc) << bytes;
+    test::expectInputError(junk, "slice-002.dcm: named as DICOM but not a DICOM file");
 }
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
+#include "dicom_structure.h"
 #include "raw_data.h"
 #include "tfs/core/error.h"
 
@@ -95,7 +97,9 @@ void silenceGdcm() {
     });
 }
 
-std::string metaTransferSyntax(const fs::path& path) {
+std::string metaTransferSyntax(const fs::path& path) { return metaElement(path, 0x0010); }
+
+std::string metaElement(const fs::path& path, unsigned wanted) {
     std::ifstream in(path, std::ios::binary);
     std::vector<unsigned char> b(4096);
     in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
@@ -116,7 +120,7 @@ std::string metaTransferSyntax(const fs::path& path) {
             start = p + 8;
         }
         if (start + length > b.size()) break;
-        if (element == 0x0010) {
+        if (element == wanted) {
             std::string uid(b.begin() + start, b.begin() + start + length);
             while (!uid.empty() && (uid.back() == '\0' || uid.back() == ' ')) uid.pop_back();
             return uid;
@@ -142,8 +146,8 @@ HeaderResult readDicomHeader(const fs::path& path, DicomFile& out) {
     out.rows = unsignedShort<0x0028, 0x0010>(ds);
     out.columns = unsignedShort<0x0028, 0x0011>(ds);
     out.bitsAllocated = unsignedShort<0x0028, 0x0100>(ds);
-    if (out.rows < 1 || out.columns < 1) return HeaderResult::NotAnImage;  // DICOMDIR, reports
     out.seriesUid = text(ds, gdcm::Tag(0x0020, 0x000e));
+    if (out.rows < 1 || out.columns < 1) return HeaderResult::NotAnImage;  // DICOMDIR, reports
     out.description = text(ds, gdcm::Tag(0x0008, 0x103e));
     out.modality = text(ds, gdcm::Tag(0x0008, 0x0060));
     out.seriesNumber = integer(text(ds, gdcm::Tag(0x0020, 0x0011)), 0);
@@ -171,14 +175,23 @@ std::vector<DicomSeriesFiles> scanDicomFolder(const fs::path& folder, const std:
     checkEntries(folder, file, 0, paths);
     std::error_code ec;
     std::map<std::string, DicomSeriesFiles> byUid;
+    // Files without an image: series UID or SOP class (from the meta header), name.
+    std::vector<std::array<std::string, 3>> imageless;
+    std::string unreadable;  // the first *.dcm file that is not DICOM GDCM reads
     for (const auto& path : paths) {
+        const std::string name = fs::relative(path, folder, ec).string();
+        // Before GDCM, which aborts the process on a file cut inside an element.
+        if (const std::string problem = dicomStructureProblem(path); !problem.empty())
+            throw InputError(file, name + ": DICOM file is truncated or corrupt (" + problem + ")");
         DicomFile header;
         const HeaderResult got = readDicomHeader(path, header);
-        if (got == HeaderResult::NotAnImage) continue;
+        if (got == HeaderResult::NotAnImage) {
+            imageless.push_back({header.seriesUid, metaElement(path, 0x0002), name});
+            continue;
+        }
         if (got == HeaderResult::Unreadable) {
             // A file marked as DICOM that GDCM cannot parse is a broken slice, not a stranger.
             const std::string ts = metaTransferSyntax(path);
-            const std::string name = fs::relative(path, folder, ec).string();
             if (!ts.empty() &&
                 gdcm::TransferSyntax::GetTSType(ts.c_str()) == gdcm::TransferSyntax::TS_END)
                 throw InputError(file, name + ": unknown DICOM transfer syntax " + ts +
@@ -187,12 +200,32 @@ std::vector<DicomSeriesFiles> scanDicomFolder(const fs::path& folder, const std:
                 throw InputError(file, name +
                                            ": DICOM file GDCM cannot parse (truncated or "
                                            "corrupt?)");
+            std::string lower = path.extension().string();
+            std::transform(lower.begin(), lower.end(), lower.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            if (lower == ".dcm" && unreadable.empty()) unreadable = name;
             continue;
         }
         auto& series = byUid[header.seriesUid];
         series.files.push_back(std::move(header));
     }
     if (byUid.empty()) throw InputError(file, "folder holds no readable DICOM image files");
+    // Among readable slices, one named as DICOM that is not is a damaged slice.
+    if (!unreadable.empty())
+        throw InputError(file, unreadable +
+                                   ": named as DICOM but not a DICOM file GDCM can read "
+                                   "(corrupt?)");
+    // A file of an image series, or of the images' SOP class, that holds no image lost it (cut
+    // at an element's end); a DICOMDIR or a report is of another class.
+    std::set<std::string> imageClasses;
+    for (const auto& [uid, series] : byUid)
+        for (const DicomFile& f : series.files) imageClasses.insert(metaElement(f.path, 0x0002));
+    imageClasses.erase("");
+    for (const auto& [uid, sopClass, name] : imageless)
+        if ((!uid.empty() && byUid.count(uid)) || imageClasses.count(sopClass))
+            throw InputError(file, name +
+                                       ": DICOM file of an image series without image "
+                                       "attributes or pixels (truncated or corrupt?)");
     std::vector<DicomSeriesFiles> out;
     for (auto& [uid, series] : byUid) {
         const DicomFile& first = series.files.front();

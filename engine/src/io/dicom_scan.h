@@ -41,6 +41,9 @@ HeaderResult readDicomHeader(const std::filesystem::path& path, DicomFile& out);
 /// The TransferSyntaxUID of a Part 10 file's meta header (empty when there is none). Does not
 /// throw.
 std::string metaTransferSyntax(const std::filesystem::path& path);
+/// The value of meta header element (0002,`element`) as text, trailing padding removed (empty
+/// when absent or not Part 10). Does not throw.
+std::string metaElement(const std::filesystem::path& path, unsigned element);
 
 /// Turns GDCM's console messages off (process-wide, once). Does not throw.
 void silenceGdcm();
