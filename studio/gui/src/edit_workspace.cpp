@@ -1,6 +1,7 @@
 #include "edit_workspace.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDataStream>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -22,6 +23,7 @@
 #include "source_slot_widget.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
+#include "view_annotations.h"
 #include "viewpoint_search.h"
 #include "viewport_widget.h"
 
@@ -89,6 +91,7 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     reset->setToolTip(tr("The default view: anterior for a volume with a patient frame"));
     connect(reset, &QPushButton::clicked, model_, &StudioModel::resetView);
     views->addWidget(reset);
+    views->addWidget((new ViewAnnotations(viewport_, model_))->makeToggle(this));
     views->addStretch(1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(bestView);
