@@ -9,6 +9,7 @@ namespace tfs::io_detail {
 namespace {
 
 constexpr std::uint32_t kUndefined = 0xffffffffu;
+constexpr int kMaxDepth = 64;
 
 std::string tagText(std::uint16_t group, std::uint16_t element) {
     char s[16];
@@ -24,6 +25,7 @@ class Walker {
     /// an item delimiter (nested) or something not worth judging (left to GDCM).
     std::string walk(std::uint64_t pos, std::uint64_t end, bool explicitVr, bool bigEndian,
                      int depth) {
+        if (depth > kMaxDepth) return giveUp();  // a stack of nested sequences: GDCM judges
         while (pos < end) {
             if (pos + 8 > size_) return "it ends inside an element header at byte " + at(pos);
             unsigned char h[12];
