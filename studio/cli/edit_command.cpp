@@ -59,6 +59,7 @@ void run(const EditArgs& a) {
     std::optional<Volume> read;
     flagged(a.spec + ": volume", [&] { read.emplace(loadVolume(spec.volume)); });
     printNotices(*read);
+    if (const std::string n = resolveNamedViews(spec, *read); !n.empty()) printNotices({n});
     validate(req.render.clipping, *read, a.spec + ": clipping");
     const PreparedVolume volume(std::move(*read));  // one copy of the voxels, not two
     const std::filesystem::path out = a.outDir;
