@@ -46,7 +46,13 @@ SelectedFeature parseFeature(const std::string& text, double zoom) {
 }
 
 nlohmann::json toJson(const ViewScore& v) {
-    return {{"azimuth", v.camera.azimuth}, {"elevation", v.camera.elevation}, {"score", v.score}};
+    // "view": the patient-frame angles a person reads; "camera": what render takes.
+    return {{"view", {{"azimuth", v.view.azimuth}, {"elevation", v.view.elevation}}},
+            {"camera",
+             {{"azimuth", v.camera.azimuth},
+              {"elevation", v.camera.elevation},
+              {"roll", v.camera.roll}}},
+            {"score", v.score}};
 }
 
 void run(const ViewpointArgs& a) {
@@ -91,13 +97,18 @@ void run(const ViewpointArgs& a) {
         std::printf("%s\n", j.dump(2).c_str());
         return;
     }
-    std::printf("azimuth %.1f elevation %.1f score %.4f\n", best.camera.azimuth,
-                best.camera.elevation, best.score);
+    const auto line = [](const ViewScore& v) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "view azimuth %.1f elevation %.1f score %.4f (render --azimuth %.1f "
+                      "--elevation %.1f --roll %.1f)",
+                      v.view.azimuth, v.view.elevation, v.score, v.camera.azimuth,
+                      v.camera.elevation, v.camera.roll);
+        return std::string(text);
+    };
+    std::printf("%s\n", line(best).c_str());
     const int show = std::min<int>(a.show, static_cast<int>(result.ranked.size()));
-    for (int i = 1; i < show; ++i)
-        std::printf("  #%d azimuth %.1f elevation %.1f score %.4f\n", i + 1,
-                    result.ranked[i].camera.azimuth, result.ranked[i].camera.elevation,
-                    result.ranked[i].score);
+    for (int i = 1; i < show; ++i) std::printf("  #%d %s\n", i + 1, line(result.ranked[i]).c_str());
     std::printf("(%zu candidates ranked in %.2f s after %.2f s preparing the volume%s%s)\n",
                 result.ranked.size(), seconds, prepareSeconds,
                 a.sheet.empty() ? "" : "; contact sheet ", a.sheet.c_str());

@@ -108,5 +108,43 @@ TEST(Views, KeepsZoomAndProjectionOfTheBase) {
     EXPECT_EQ(c.viewAngle, 20);
 }
 
+TEST(Views, PatientAnglesNameTheSideTheViewIsFrom) {
+    // A NIfTI RAS volume, so the angles cannot come from the voxel axes by accident.
+    Volume v;
+    v.orientationKnown = true;
+    v.axes = {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+    const struct {
+        NamedView view;
+        double azimuth, elevation;
+    } expected[] = {{NamedView::Anterior, 0, 0},  {NamedView::Left, 90, 0},
+                    {NamedView::Right, -90, 0},   {NamedView::Posterior, 180, 0},
+                    {NamedView::Superior, 0, 90}, {NamedView::Inferior, 0, -90}};
+    for (const auto& e : expected) {
+        const PatientAngles a = patientAngles(v, viewCamera(v, e.view));
+        EXPECT_NEAR(std::abs(std::remainder(a.azimuth - e.azimuth, 360.0)), 0.0, 1e-6)
+            << toString(e.view);
+        EXPECT_NEAR(a.elevation, e.elevation, 1e-6) << toString(e.view);
+    }
+}
+
+TEST(Views, UprightCamerasHaveTheHeadUp) {
+    Volume v;
+    v.orientationKnown = true;
+    v.axes = {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+    std::mt19937 rng(3);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (int i = 0; i < 50; ++i) {
+        const Vec eye{n(rng), n(rng), n(rng)};
+        const CameraFrame f = makeFrame(uprightCamera(v, eye), {0, 0, 0}, 1.0);
+        const double len = std::sqrt(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(-f.direction[c], eye[c] / len, 1e-9);
+        EXPECT_NEAR(f.right[2], 0.0, 1e-9);  // superior is voxel z here: level horizon
+        EXPECT_GT(f.up[2], 0.0);
+    }
+    // Straight down the superior axis: the face (anterior, voxel -y here) up, as the S view.
+    const CameraFrame top = makeFrame(uprightCamera(v, {0, 0, 1}), {0, 0, 0}, 1.0);
+    expectNear(top.up, {0, 1, 0}, "superior view up");
+}
+
 }  // namespace
 }  // namespace tfs

@@ -196,5 +196,33 @@ TEST(Viewpoint, SheetShowsTheRankedViewsInAGrid) {
     EXPECT_THROW(viewpointSheet(s.volume, s.lut, r, 0, 32, 3, s.settings), InputError);
 }
 
+// The studio once reported the camera's VTK angles (about the renderer's y axis) for the best
+// view: on a head whose superior axis is voxel z, a view of the crown read "elevation 23". The
+// angles reported must be the shown view's, in the patient frame, and the view upright.
+TEST(Viewpoint, ReportedAnglesAreTheShownViewsInThePatientFrame) {
+    Volume v = test::twoMaterial(48);
+    v.orientationKnown = true;
+    v.axes = {{{1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};  // left, anterior, superior (the sample CT)
+    const PreparedVolume prepared(v);
+    RenderSettings settings;
+    settings.width = settings.height = 64;
+    const Lut lut = buildLut(TransferFunction(showBoth()), prepared.lutDomain(settings, false));
+    ViewpointOptions o;
+    o.settings = settings;
+    o.candidates = 32;
+    const auto r = findBestViewpoint(prepared, lut, o);
+    for (const ViewScore& s : r.ranked) {
+        const CameraFrame f = makeFrame(s.camera, {0, 0, 0}, 1.0);
+        // The eye and the image's up in LPS (voxel y is anterior: LPS y flips).
+        const std::array<double, 3> eye{-f.direction[0], f.direction[1], -f.direction[2]};
+        const std::array<double, 3> up{f.up[0], -f.up[1], f.up[2]};
+        EXPECT_NEAR(std::sin(s.view.elevation * kDeg), eye[2], 1e-9);
+        if (std::abs(eye[2]) < 0.999) {
+            EXPECT_NEAR(std::atan2(eye[0], -eye[1]) / kDeg, s.view.azimuth, 1e-6);
+            EXPECT_GT(up[2], 0.0);  // the head up
+        }
+    }
+}
+
 }  // namespace
 }  // namespace tfs

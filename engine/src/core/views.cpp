@@ -110,6 +110,31 @@ Camera viewCamera(const Volume& volume, NamedView view, const Camera& base) {
     return cameraFromDirections(toVolumeFrame(volume, eye), toVolumeFrame(volume, up), base);
 }
 
+Vec superiorAxis(const Volume& volume) { return toVolumeFrame(volume, {0, 0, 1}); }
+
+PatientAngles patientAngles(const Volume& volume, const Camera& camera) {
+    const CameraFrame f = makeFrame(camera, {0, 0, 0}, 1.0);
+    // The eye's direction back in LPS: the sum over voxel axes of its components.
+    Vec eye{0, 0, 0};
+    for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) eye[c] -= f.direction[a] * volume.axes[a][c];
+    eye = normalised(eye);
+    PatientAngles angles;
+    angles.elevation = std::asin(std::clamp(eye[2], -1.0, 1.0)) * kDegrees;
+    // Anterior is -y in LPS, the patient's left +x.
+    angles.azimuth =
+        std::hypot(eye[0], eye[1]) < 1e-9 ? 0.0 : std::atan2(eye[0], -eye[1]) * kDegrees;
+    return angles;
+}
+
+Camera uprightCamera(const Volume& volume, const Vec& toEye, const Camera& base) {
+    const Vec superior = superiorAxis(volume);
+    const Vec eye = normalised(toEye);
+    const bool alongAxis = std::abs(dot(eye, superior)) > 1.0 - 1e-9;
+    return cameraFromDirections(eye, alongAxis ? toVolumeFrame(volume, {0, -1, 0}) : superior,
+                                base);
+}
+
 std::string viewFrameNotice(const Volume& volume) {
     if (volume.orientationKnown) return {};
     return volume.source +

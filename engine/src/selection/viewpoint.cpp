@@ -117,8 +117,13 @@ ViewpointResult rank(const PreparedVolume& volume, const Lut& lut,
         for (std::size_t v = 0; v < weight.size(); ++v) grid.importance[v] *= weight[v];
     }
     ViewpointResult result;
-    for (const Camera& c : sphereCandidates(options.candidates, options.zoom))
-        result.ranked.push_back({c, 0.0});
+    // The lattice's cameras have VTK's up (the renderer's Y); shown as found they would roll the
+    // head and report angles about the wrong axis. Same direction, so the same score.
+    for (const Camera& c : sphereCandidates(options.candidates, options.zoom)) {
+        const auto dir = makeFrame(c, {0, 0, 0}, 1.0).direction;
+        const Camera upright = uprightCamera(volume.volume(), {-dir[0], -dir[1], -dir[2]}, c);
+        result.ranked.push_back({upright, patientAngles(volume.volume(), upright), 0.0});
+    }
     parallelFor(static_cast<int>(result.ranked.size()), options.settings.threads, [&](int i) {
         ViewScore& v = result.ranked[i];
         const auto dir = makeFrame(v.camera, {0, 0, 0}, 1.0).direction;

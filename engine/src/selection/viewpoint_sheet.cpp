@@ -24,8 +24,8 @@ Image viewpointSheet(const PreparedVolume& volume, const Lut& lut, const Viewpoi
         char label[64];
         std::snprintf(label, sizeof label, "#%d %.3f", i + 1, result.ranked[i].score);
         char angles[64];
-        std::snprintf(angles, sizeof angles, "az %.0f el %.0f", result.ranked[i].camera.azimuth,
-                      result.ranked[i].camera.elevation);
+        std::snprintf(angles, sizeof angles, "az %.0f el %.0f", result.ranked[i].view.azimuth,
+                      result.ranked[i].view.elevation);
         const double scale = std::max(0.3, tile / 300.0);
         for (const auto& [text, y] : {std::pair{label, 0.09}, std::pair{angles, 0.97}}) {
             const cv::Point at(3, static_cast<int>(y * tile));

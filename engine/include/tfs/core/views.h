@@ -30,6 +30,26 @@ Camera viewCamera(const Volume& volume, NamedView view, const Camera& base = {})
 Camera cameraFromDirections(const std::array<double, 3>& toEye, const std::array<double, 3>& up,
                             const Camera& base = {});
 
+/// The patient's superior direction in the renderer's frame (unit): the axis a turntable turns
+/// about so the head stays upright.
+std::array<double, 3> superiorAxis(const Volume& volume);
+
+/// Where a camera looks from, in the patient frame: azimuth about the superior axis from the
+/// anterior side (0) toward the patient's left (90; -90 is right, 180 posterior), elevation
+/// above the axial plane (90 looks down from superior). These are the angles the studio and the
+/// CLI report for a view; Camera's own angles are VTK's, about the renderer's Y axis.
+struct PatientAngles {
+    double azimuth = 0.0;
+    double elevation = 0.0;
+};
+PatientAngles patientAngles(const Volume& volume, const Camera& camera);
+
+/// The camera looking from `toEye` (renderer frame) with the head up, or, looking straight
+/// along the superior axis, with the face up (as the superior and inferior views).
+/// Other fields come from `base`. Does not throw on a non-zero `toEye`.
+Camera uprightCamera(const Volume& volume, const std::array<double, 3>& toEye,
+                     const Camera& base = {});
+
 /// The one-line notice for views of a volume without a patient frame (empty when it has one).
 std::string viewFrameNotice(const Volume& volume);
 

@@ -13,6 +13,7 @@
 
 #include "tfs/core/camera.h"
 #include "tfs/core/image.h"
+#include "tfs/core/views.h"
 #include "tfs/render/renderer.h"
 #include "tfs/tf/lut.h"
 
@@ -28,7 +29,8 @@ struct ViewpointOptions {
 };
 
 struct ViewScore {
-    Camera camera;
+    Camera camera;       ///< upright: the patient's head up (face up looking along it)
+    PatientAngles view;  ///< where `camera` looks from, in the patient frame
     double score = 0.0;  ///< normalised viewpoint entropy, 0..1
 };
 
@@ -51,7 +53,8 @@ std::vector<Camera> sphereCandidates(int count, double zoom = 1.0);
 /// -towardCamera). Straight up or down, azimuth is 0. Throws InputError on a zero vector.
 Camera cameraFromDirection(const std::array<double, 3>& towardCamera, double zoom = 1.0);
 
-/// Ranks the candidate views of the whole TF. Throws InputError on bad options or when the TF
+/// Ranks the candidate views of the whole TF (candidates as sphereCandidates, turned upright
+/// for the volume's patient frame). Throws InputError on bad options or when the TF
 /// leaves the volume fully transparent, Error when the LUT's domain differs from the volume's for
 /// these settings.
 ViewpointResult findBestViewpoint(const PreparedVolume& volume, const Lut& lut,
