@@ -7,6 +7,7 @@
 
 #include "tfs/core/atomic_file.h"
 #include "tfs/core/error.h"
+#include "tfs/core/frame_sizes.h"
 
 namespace tfs::cli {
 namespace {
@@ -143,12 +144,19 @@ Camera CameraOptions::get(const Volume& volume) const {
 }
 
 std::pair<int, int> parseSize(const std::string& text) {
+    if (const auto named = findFrameSize(text)) return {named->width, named->height};
     const auto x = text.find('x');
+    const std::string expected =
+        "--size: '" + text + "' must be N or WxH (1 <= N <= 16384) or one of " + frameSizeNames();
     auto whole = [&](const std::string& part) {
-        if (part.empty()) throw InputError("--size: '" + text + "' must be N or WxH");
-        const double v = toNumber(part, "--size");
-        if (v < 1 || v > 16384 || v != static_cast<int>(v))
-            throw InputError("--size: '" + text + "' must be N or WxH with 1 <= N <= 16384");
+        if (part.empty()) throw InputError(expected);
+        double v = 0;
+        try {
+            v = toNumber(part, "--size");
+        } catch (const InputError&) {
+            throw InputError(expected);
+        }
+        if (v < 1 || v > 16384 || v != static_cast<int>(v)) throw InputError(expected);
         return static_cast<int>(v);
     };
     if (x == std::string::npos) {

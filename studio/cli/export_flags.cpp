@@ -15,7 +15,8 @@ void ExportFlags::add(CLI::App& sub) {
     sub.add_option("--preset", preset, "x264/x265 speed preset (default medium)");
     sub.add_option("--fps", fps,
                    "Video frame rate (default: the project's fps; timing stays the project's)");
-    sub.add_option("--size", size, "Export size N or WxH (default: the project's)");
+    sub.add_option("--size", size,
+                   "Export size N, WxH or 1080p, 720p, square-1080, 4k (default: the project's)");
     sub.add_flag("--vfr", vfr, "Variable frame rate: one encoded frame per frame");
     sub.add_flag("--captions", captions, "Burn in each keyframe's label");
     sub.add_flag("--progress-bar", progressBar, "A thin timeline bar along the bottom");

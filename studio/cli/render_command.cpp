@@ -75,7 +75,8 @@ void addRenderCommand(CLI::App& app) {
     sub->add_option("--preset", args->preset,
                     "A built-in preset instead of --tf (see `tfstudio-cli preset --list`)");
     sub->add_option("-o,--output", args->output, "Output PNG")->required();
-    sub->add_option("--size", args->size, "Image size: N or WxH (default 512)");
+    sub->add_option("--size", args->size,
+                    "Image size: N, WxH or 1080p, 720p, square-1080, 4k (default 512)");
     sub->add_option("--background", args->background, "Background r,g,b in 0..1 or #rrggbb");
     sub->add_option("--samples-per-voxel", args->samples, "Ray samples per voxel (default 2)");
     sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")

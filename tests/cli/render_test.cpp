@@ -51,6 +51,37 @@ TEST_F(RenderTest, WidthByHeightAndBackground) {
     EXPECT_EQ(corner[0] + corner[1] + corner[2], 3 * 255);
 }
 
+// A named size is the library's (tfs/core/frame_sizes.h) and frames like any WxH: the sphere
+// spans the same rows as in a square image of that height, centred, the sides background.
+TEST_F(RenderTest, NamedSizesAndWideFramingWithoutStretching) {
+    const auto wide = dir_ / "720p.png", square = dir_ / "square.png";
+    const std::string common =
+        "render " + quote(sphere()) + " --tf " + quote(tf("a.json", kInteriorTf)) + " --size ";
+    ASSERT_EQ(run(common + "720p -o " + quote(wide)).exitCode, 0);
+    ASSERT_EQ(run(common + "720 -o " + quote(square)).exitCode, 0);
+    const Image w = readPng(wide), s = readPng(square);
+    EXPECT_EQ(w.width, 1280);
+    EXPECT_EQ(w.height, 720);
+    const auto extent = [](const Image& img) {  // first/last non-black column and row
+        int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const auto* p = img.pixel(x, y);
+                if (p[0] + p[1] + p[2] == 0) continue;
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
+                y1 = std::max(y1, y);
+            }
+        return std::array<int, 4>{x0, x1, y0, y1};
+    };
+    const auto ew = extent(w), es = extent(s);
+    ASSERT_GE(es[1], 0);
+    EXPECT_NEAR(ew[3] - ew[2], es[3] - es[2], 2);  // same height
+    EXPECT_NEAR(ew[1] - ew[0], es[1] - es[0], 2);  // and the same width: not stretched
+    EXPECT_NEAR((ew[0] + ew[1]) / 2.0, 640, 2);    // centred, background at both sides
+    fs::remove(wide);
+    expectBadInput(run(common + "1080i -o " + quote(wide)), "1080p, 720p, square-1080, 4k", wide);
+}
+
 TEST_F(RenderTest, CachedPathMatchesDirect) {
     const auto volume = sphere();
     const auto tfPath = tf("b.json", kEdgeTf);
