@@ -10,6 +10,8 @@ if(NOT TARGET tfs_export)
 endif()
 add_library(tfs_studio_gui STATIC ${gui_sources})
 target_include_directories(tfs_studio_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# File dialogs open in the samples folder until the user has chosen a file elsewhere.
+target_compile_definitions(tfs_studio_gui PRIVATE TFS_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(tfs_studio_gui PUBLIC tfs_engine tfs_timeline Qt6::Widgets Qt6::Concurrent
     Qt6::Charts)
 if(TARGET tfs_export)

@@ -50,6 +50,9 @@ inline std::unique_ptr<MainWindow> windowOnSampleVolume() {
     if (!waitUntil([&] { return !window->model()->loading(); }, 60000) ||
         !window->model()->volume())
         return nullptr;
+    // The viewport renders at its shown size once the window's size has settled.
+    waitUntil([] { return false; }, 300);
+    if (!rendersIdle(*window)) return nullptr;
     return window;
 }
 

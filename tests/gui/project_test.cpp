@@ -125,7 +125,8 @@ void ProjectTest::checkShows(const timeline::Animation& file) {
     compareCameras(window_->editWorkspace()->viewport()->camera(), file.camera);
 #ifdef TFS_STUDIO_HAVE_EXPORT
     ExportDialog* dialog = window_->exportDialog();
-    QCOMPARE(dialog->sizeBox()->value(), file.width);
+    // The export size is the dialog's own (1080p unless chosen; export_test checks a custom
+    // size follows the project); the rate is the project's.
     QCOMPARE(dialog->fpsBox()->value(), file.fps);
 #endif
 }

@@ -192,7 +192,13 @@ void StudioTest::rectangleFuseChangesTheTargetAndUndoRevertsIt() {
     QVERIFY(tfAfter != tfBefore);
     QVERIFY(rendersIdle(*window_));
     QVERIFY(window_->renders()->viewportImage() != targetBefore);
-    QCOMPARE(model->history().back().label, QString("Edit (fuse)"));
+    // Named by what it did: the operation, its source with its vote, the search's time.
+    const QString label = model->history().back().label;
+    const QString expected = QString("fuse %1 %2 (")
+                                 .arg(model->sources()[1].label)
+                                 .arg(model->sources()[1].vote, 0, 'f', 2);
+    QVERIFY2(label.startsWith(expected) && label.endsWith(" s)"), qPrintable(label));
+    QCOMPARE(model->undoStack()->undoText(), label);
     // The selected source shows what the edit measured for it: S and its share of the screen;
     // the unselected one took no part.
     const QLabel* result = window_->editWorkspace()->slotWidget(1)->resultLabel();
@@ -218,7 +224,7 @@ void StudioTest::cancelLeavesTheTargetAlone() {
     model->editSettings().population = 12;
     model->editSettings().stallGenerations = 0;
     const std::string before = text(model->targetTf());
-    const int undoCount = model->undoStack()->count();
+    const int undoCount = model->undoStack()->index();
     EditWorkspace* ws = window_->editWorkspace();
     QSignalSpy cancelled(ws->runner(), &EditRunner::cancelled);
     ws->runEdit();
@@ -228,7 +234,7 @@ void StudioTest::cancelLeavesTheTargetAlone() {
     QVERIFY(waitUntil([&] { return !ws->runner()->running(); }, 60000));
     QCOMPARE(cancelled.count(), 1);
     QCOMPARE(text(model->targetTf()), before);
-    QCOMPARE(model->undoStack()->count(), undoCount);
+    QCOMPARE(model->undoStack()->index(), undoCount);
     model->editSettings().generations = 4;
     model->editSettings().stallGenerations = EditSettings{}.stallGenerations;
 }
@@ -276,15 +282,16 @@ void StudioTest::dragOrbitsAtReducedResolution() {
     QTest::mousePress(viewport, Qt::LeftButton, {}, c);
     QTest::mouseMove(viewport, c + QPoint(40, 0));
     QVERIFY(std::abs(model->camera().azimuth - azimuth) > 1.0);
-    QCOMPARE(window_->renders()->lastViewportSize(), 128);
+    RenderController* renders = window_->renders();
+    QVERIFY(renders->interactiveViewportSize() < renders->fullViewportSize());
+    QCOMPARE(renders->lastViewportSize(), renders->interactiveViewportSize());
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, c + QPoint(40, 0));
-    QCOMPARE(window_->renders()->lastViewportSize(), 384);
+    QCOMPARE(renders->lastViewportSize(), renders->fullViewportSize());
     QVERIFY(rendersIdle(*window_));
-    QCOMPARE(window_->renders()->viewportImage().width(), 384);
-    // Back to the view the masks were drawn in.
-    Camera back = model->camera();
-    back.azimuth = azimuth;
-    window_->renders()->setCamera(back, false);
+    QCOMPARE(renders->viewportImage().width(), renders->fullViewportSize());
+    // Back to the view the masks were drawn in: the drag was one undo step.
+    model->undoStack()->undo();
+    QCOMPARE(model->camera().azimuth, azimuth);
     QVERIFY(rendersIdle(*window_));
 }
 
@@ -295,7 +302,7 @@ void StudioTest::curveDragIsOneUndoStep() {
     QVERIFY(editor->isEnabled());
     QVERIFY(!editor->tf().opacity.empty());
     const std::string before = text(model->targetTf());
-    const int undoCount = model->undoStack()->count();
+    const int undoCount = model->undoStack()->index();
     const std::size_t last = editor->tf().opacity.size() - 1;
     const double alphaBefore = editor->tf().opacity[last].alpha;
     const QPoint start = editor->opacityPos(last).toPoint();
@@ -305,7 +312,7 @@ void StudioTest::curveDragIsOneUndoStep() {
     QTest::mouseMove(editor, (start + end) / 2);
     QTest::mouseMove(editor, end);
     QTest::mouseRelease(editor, Qt::LeftButton, {}, end);
-    QCOMPARE(model->undoStack()->count(), undoCount + 1);
+    QCOMPARE(model->undoStack()->index(), undoCount + 1);
     const auto& tf = std::get<TransferFunction1D>(*model->targetTf());
     QVERIFY(std::abs(tf.opacity[last].alpha - 0.25) < 0.02);
     QVERIFY(std::abs(alphaBefore - 0.25) > 0.05);
@@ -329,13 +336,13 @@ void StudioTest::widgetDragIsOneUndoStep() {
     TfWidgetEditor* editor = window_->tfPanel()->widgetEditor();
     QVERIFY(editor->isVisible());
     QCOMPARE(editor->tf().widgets.size(), std::size_t(1));
-    const int undoCount = model->undoStack()->count();
+    const int undoCount = model->undoStack()->index();
     const QPoint apex = editor->apexPos(0).toPoint();
     const QPoint moved = apex - QPoint(editor->plotArea().width() / 10, 0);
     QTest::mousePress(editor, Qt::LeftButton, {}, apex);
     QTest::mouseMove(editor, moved);
     QTest::mouseRelease(editor, Qt::LeftButton, {}, moved);
-    QCOMPARE(model->undoStack()->count(), undoCount + 1);
+    QCOMPARE(model->undoStack()->index(), undoCount + 1);
     const double span = model->volume()->valueMax() - model->volume()->valueMin();
     const double value = std::get<TransferFunction2D>(*model->targetTf()).widgets[0].value;
     QVERIFY2(std::abs(value - (400 - span / 10)) < span / 100, qPrintable(QString::number(value)));

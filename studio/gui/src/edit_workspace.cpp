@@ -1,6 +1,7 @@
 #include "edit_workspace.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDataStream>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -17,6 +18,8 @@
 #include <map>
 
 #include "edit_runner.h"
+#include "file_folders.h"
+#include "history_labels.h"
 #include "qt_image.h"
 #include "render_controller.h"
 #include "source_slot_widget.h"
@@ -81,14 +84,33 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
         b->setObjectName("view-" + name);
         b->setToolTip(tr("%1 view (from the patient frame, head up)").arg(name));
         b->setMaximumWidth(32);
-        connect(b, &QPushButton::clicked, this, [this, v] { model_->showNamedView(v); });
+        connect(b, &QPushButton::clicked, this, [this, v, name] {
+            const Camera before = model_->camera();
+            model_->showNamedView(v);
+            renders_->moveCamera(before, model_->camera(), tr("%1 view").arg(name));
+        });
         views->addWidget(b);
     }
     auto* reset = new QPushButton(tr("Reset"), this);
     reset->setObjectName("view-reset");
     reset->setToolTip(tr("The default view: anterior for a volume with a patient frame"));
-    connect(reset, &QPushButton::clicked, model_, &StudioModel::resetView);
+    connect(reset, &QPushButton::clicked, this, [this] {
+        const Camera before = model_->camera();
+        model_->resetView();
+        renders_->moveCamera(before, model_->camera(), tr("Reset view"));
+    });
     views->addWidget(reset);
+    auto* orbit = new QComboBox(this);
+    orbit->setObjectName("orbit-mode");
+    orbit->addItems({tr("Turntable"), tr("Trackball")});
+    orbit->setToolTip(
+        tr("Turntable keeps the head upright (turns about the patient's superior axis); "
+           "trackball turns freely and may roll the view"));
+    orbit->setCurrentIndex(orbitMode() == OrbitMode::Trackball ? 1 : 0);
+    connect(orbit, &QComboBox::currentIndexChanged, this,
+            [](int i) { setOrbitMode(i == 1 ? OrbitMode::Trackball : OrbitMode::Turntable); });
+    settings->insertRow(0, tr("Rotation"), orbit);
+
     views->addStretch(1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(bestView);
@@ -97,7 +119,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* targetBox = new QWidget(this);
     auto* targetColumn = new QVBoxLayout(targetBox);
     targetColumn->setContentsMargins(0, 0, 0, 0);
-    targetColumn->addWidget(new QLabel(tr("<b>Target</b>: drag to orbit, wheel to zoom"), this));
+    targetColumn->addWidget(
+        new QLabel(tr("<b>Target</b>: left drag rotates, right drag or wheel zooms"), this));
     targetColumn->addWidget(viewport_, 1);
     targetColumn->addLayout(views);
     targetColumn->addLayout(settings);
@@ -111,13 +134,15 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(sourcesBox);
     split->addWidget(targetBox);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    // Half each: two sources side by side get squares as tall as their column allows, not a
+    // third of it (square images in narrow columns left most of the height empty).
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
     history_->setViewMode(QListView::IconMode);
     history_->setFlow(QListView::LeftToRight);
     history_->setWrapping(false);
     history_->setIconSize({72, 72});
-    history_->setFixedHeight(118);
+    history_->setFixedHeight(104);  // a row of 72 px thumbnails with one line of text
     history_->setToolTip(
         tr("History: double-click to make a TF the target; right-click to "
            "add it as a source"));
@@ -150,6 +175,7 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
             [this](int v) { model_->editSettings().generations = v; });
     connect(viewport_, &ViewportWidget::cameraEdited, renders_,
             [this](const Camera& c, bool interactive) { renders_->setCamera(c, interactive); });
+    connectCameraMoves(viewport_, model_, renders_);
     connect(renders_, &RenderController::viewportRendered, viewport_, &ViewportWidget::setImage);
     connect(model_, &StudioModel::cameraChanged, this,
             [this] { viewport_->setCamera(model_->camera()); });
@@ -230,8 +256,9 @@ SourceSlotWidget* EditWorkspace::slotWidget(int index) const {
 }
 
 void EditWorkspace::addSourceDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Add source TF"), {},
+    const QString path = QFileDialog::getOpenFileName(this, tr("Add source TF"), dialogFolder(),
                                                       tr("ParaView presets (*.json)"));
+    rememberFolder(path);
     if (!path.isEmpty()) model_->addSourceFromFile(path);
 }
 
@@ -258,12 +285,16 @@ void EditWorkspace::rebuildHistory() {
         if (i >= history_->count()) history_->addItem(new QListWidgetItem);
         QListWidgetItem* item = history_->item(i);
         item->setText(items[i].label);
-        item->setToolTip(describeTf(items[i].tf));
+        item->setToolTip(items[i].label + "\n" + describeTf(items[i].tf));
         QPixmap pixmap =
             items[i].thumbnail.isNull() ? QPixmap(72, 72) : QPixmap::fromImage(items[i].thumbnail);
         if (items[i].thumbnail.isNull()) pixmap.fill(QColor(40, 40, 46));
         item->setIcon(QIcon(pixmap));
     }
+}
+
+void EditWorkspace::moveCamera(const Camera& after, const QString& text) {
+    renders_->moveCamera(model_->camera(), after, text);
 }
 
 void EditWorkspace::bestViewpoint() {
@@ -274,12 +305,14 @@ void EditWorkspace::bestViewpoint() {
     status_->setText(tr("searching the best viewpoint..."));
     findBestViewAsync(
         this, model_->volume(), *model_->targetTf(), std::move(features), model_->camera().zoom,
-        [this](const Camera& camera, double score) {
-            status_->setText(tr("best viewpoint: azimuth %1, elevation %2 (entropy %3)")
-                                 .arg(camera.azimuth, 0, 'f', 0)
-                                 .arg(camera.elevation, 0, 'f', 0)
-                                 .arg(score, 0, 'f', 3));
-            renders_->setCamera(camera, false);
+        [this](const ViewScore& best) {
+            // Patient-frame angles: the camera's own are VTK's about the renderer's Y axis.
+            status_->setText(tr("best viewpoint: azimuth %1 (0 anterior, 90 left), elevation %2 "
+                                "(90 from above), entropy %3")
+                                 .arg(best.view.azimuth, 0, 'f', 0)
+                                 .arg(best.view.elevation, 0, 'f', 0)
+                                 .arg(best.score, 0, 'f', 3));
+            moveCamera(best.camera, tr("Best viewpoint"));
         },
         [this](const QString& message) { emit model_->error(message); });
 }
@@ -300,9 +333,8 @@ void EditWorkspace::runEdit() {
         runningSlots_.clear();
         for (SourceSlotWidget* w : slots_) w->showResult({});
         EditRequest request = model_->buildRequest(&runningSlots_);
-        QStringList ops;
-        for (const EditOperation& op : request.operations) ops << toString(op.op);
-        runningOps_ = ops.join('+');
+        runningOps_.clear();
+        for (const EditOperation& op : request.operations) runningOps_.push_back(op.op);
         runningGenerations_ = request.optimizerSettings.maxGenerations;
         progress_->setRange(0, runningGenerations_);
         progress_->setValue(0);
@@ -353,7 +385,9 @@ void EditWorkspace::onFinished(std::shared_ptr<const EditResult> result) {
     }
     for (const auto& [slot, text] : lines)
         if (slot < int(slots_.size())) slots_[slot]->showResult(text.join(QStringLiteral("; ")));
-    model_->changeTargetTf(result->tf, tr("Edit (%1)").arg(runningOps_));
+    // Named by what it did (sources, votes, time), not just "Edit".
+    model_->changeTargetTf(
+        result->tf, describeEdit(model_->sources(), runningSlots_, runningOps_, result->seconds));
 }
 
 }  // namespace tfs::gui

@@ -56,6 +56,7 @@ class EditWorkspace : public QWidget {
     void rebuildHistory();
     void onFinished(std::shared_ptr<const EditResult> result);
     void setRunning(bool running);
+    void moveCamera(const Camera& after, const QString& text);
 
     StudioModel* model_;
     RenderController* renders_;
@@ -71,7 +72,7 @@ class EditWorkspace : public QWidget {
     QSpinBox* size_;
     QSpinBox* generations_;
     QImage preview_;
-    QString runningOps_;                          ///< "fuse+delete": names the undo step
+    std::vector<EditOp> runningOps_;              ///< names the undo step and history item
     int runningGenerations_ = 0;                  ///< the generations asked for
     std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot
 };

@@ -17,9 +17,12 @@
 #include <QtConcurrent>
 
 #include "event_wait.h"
+#include "file_folders.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
+#include "tfs/core/frame_sizes.h"
 #include "tfs/export/pipeline.h"
+#include "tfs/render/renderer.h"
 #include "tfs/timeline/export.h"
 #include "timeline_model.h"
 #include "worker_priority.h"
@@ -32,7 +35,9 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
       timeline_(timeline),
       path_(new QLineEdit(this)),
       codec_(new QComboBox(this)),
-      size_(new QSpinBox(this)),
+      sizePreset_(new QComboBox(this)),
+      width_(new QSpinBox(this)),
+      height_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
       crf_(new QSpinBox(this)),
       captions_(new QCheckBox(tr("Keyframe captions"), this)),
@@ -40,13 +45,24 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
       progress_(new QProgressBar(this)),
       status_(new QLabel(this)),
       export_(new QPushButton(tr("Export"), this)),
-      cancel_(new QPushButton(tr("Cancel"), this)) {
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      still_(new QPushButton(tr("Save still (PNG)..."), this)) {
     setWindowTitle(tr("Export video"));
     setMinimumWidth(440);
     codec_->addItems({"h264", "h265", "vp9", "prores", "gif", "png"});
-    size_->setRange(16, 4096);
-    size_->setValue(timeline_->frameSize());
-    size_->setSuffix(tr(" px"));
+    // The named sizes frame the volume to the height and pad the sides with the background.
+    for (const FrameSize& f : frameSizes())
+        sizePreset_->addItem(QString::fromStdString(f.name + " - " + f.description),
+                             QString::fromStdString(f.name));
+    sizePreset_->addItem(tr("Custom"), QString());
+    sizePreset_->setObjectName("size-preset");
+    for (QSpinBox* box : {width_, height_}) {
+        box->setRange(16, 8192);
+        box->setSuffix(tr(" px"));
+        box->setValue(timeline_->frameSize());
+    }
+    width_->setObjectName("size-width");
+    height_->setObjectName("size-height");
     fps_->setRange(1, 240);  // as a project's and the command line's --fps
     fps_->setValue(timeline_->fps());
     crf_->setRange(0, 51);
@@ -61,12 +77,18 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
     auto* form = new QFormLayout;
     form->addRow(tr("File"), pathRow);
     form->addRow(tr("Codec"), codec_);
-    form->addRow(tr("Size"), size_);
+    auto* sizeRow = new QHBoxLayout;
+    sizeRow->addWidget(sizePreset_, 1);
+    sizeRow->addWidget(width_);
+    sizeRow->addWidget(new QLabel(QStringLiteral("x"), this));
+    sizeRow->addWidget(height_);
+    form->addRow(tr("Size"), sizeRow);
     form->addRow(tr("Frame rate"), fps_);
     form->addRow(tr("Quality"), crf_);
     form->addRow(captions_);
     form->addRow(bar_);
     auto* buttons = new QHBoxLayout;
+    buttons->addWidget(still_);
     buttons->addStretch(1);
     buttons->addWidget(export_);
     buttons->addWidget(cancel_);
@@ -80,23 +102,115 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
     connect(export_, &QPushButton::clicked, this, &ExportDialog::startExport);
     connect(cancel_, &QPushButton::clicked, this, &ExportDialog::cancelExport);
     // The project's size and rate are the export's starting point (an opened project's too).
+    // (The size preset stays: a 128 px tween still exports at 1080p, re-rendered.)
     connect(timeline_, &TimelineModel::settingsChanged, this, [this] {
-        size_->setValue(timeline_->frameSize());
+        if (sizePreset_->currentData().toString().isEmpty()) setSize(timeline_->frameSize());
         fps_->setValue(timeline_->fps());
     });
+    connect(sizePreset_, &QComboBox::currentIndexChanged, this, &ExportDialog::syncSizeBoxes);
+    connect(still_, &QPushButton::clicked, this, &ExportDialog::browseStill);
+    setSizePreset("1080p");
+    syncSizeBoxes();
+}
+
+void ExportDialog::syncSizeBoxes() {
+    const auto named = findFrameSize(sizePreset_->currentData().toString().toStdString());
+    width_->setEnabled(!named);
+    height_->setEnabled(!named);
+    if (!named) return;
+    width_->setValue(named->width);
+    height_->setValue(named->height);
+}
+
+bool ExportDialog::setSizePreset(const QString& name) {
+    const int i = sizePreset_->findData(name);
+    if (i < 0 || name.isEmpty()) return false;
+    sizePreset_->setCurrentIndex(i);
+    return true;
+}
+
+void ExportDialog::setSize(int width, int height) {
+    sizePreset_->setCurrentIndex(sizePreset_->findData(QString()));
+    width_->setValue(width);
+    height_->setValue(height);
+}
+
+QSize ExportDialog::frameSize() const { return {width_->value(), height_->value()}; }
+
+video::ExportSettings ExportDialog::exportSettings() const {
+    video::ExportSettings settings;
+    settings.encoder.codec = video::parseCodec(codec_->currentText().toStdString(), "codec");
+    settings.encoder.width = width_->value();
+    settings.encoder.height = height_->value();
+    settings.encoder.fps = fps_->value();
+    settings.encoder.crf = crf_->value();
+    settings.overlay.captions = captions_->isChecked();
+    settings.overlay.progressBar = bar_->isChecked();
+    return settings;
+}
+
+void ExportDialog::browseStill() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save still image"), dialogFolder(),
+                                                      tr("PNG images (*.png)"));
+    rememberFolder(path);
+    if (path.isEmpty()) return;
+    saveStill(path.endsWith(".png", Qt::CaseInsensitive) ? path : path + ".png");
+}
+
+bool ExportDialog::saveStill(const QString& path) {
+    if (stillRunning_) return false;
+    if (!studio_->volume() || !studio_->targetTf()) {
+        lastError_ = tr("no view to save: open a volume first");
+        emit failed(lastError_);
+        return false;
+    }
+    lastError_.clear();
+    stillRunning_ = true;
+    still_->setEnabled(false);
+    status_->setText(tr("rendering %1 x %2...").arg(width_->value()).arg(height_->value()));
+    RenderSettings settings;
+    settings.width = width_->value();
+    settings.height = height_->value();
+    QPointer<ExportDialog> self(this);
+    (void)QtConcurrent::run([self, volume = studio_->volume(), tf = *studio_->targetTf(),
+                             camera = studio_->camera(), settings, path] {
+        lowerThreadPriority();
+        QString error;
+        try {
+            writePng(path.toStdString(), tfs::render(*volume, tf, camera, settings));
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(self, [self, error, path] {
+            if (!self) return;
+            self->stillRunning_ = false;
+            self->still_->setEnabled(true);
+            if (!error.isEmpty()) {
+                self->lastError_ = error;
+                self->status_->setText(error);
+                emit self->failed(error);
+            } else {
+                self->status_->setText(tr("Wrote %1").arg(path));
+                emit self->stillSaved(path);
+            }
+        });
+    });
+    return true;
 }
 
 ExportDialog::~ExportDialog() {
     cancelExport();
-    processEventsWhile([this] { return running_; });
+    processEventsWhile([this] { return running(); });
 }
 
 void ExportDialog::setOutputPath(const QString& path) { path_->setText(path); }
 void ExportDialog::setCodec(const QString& name) { codec_->setCurrentText(name); }
-void ExportDialog::setSize(int pixels) { size_->setValue(pixels); }
+void ExportDialog::setSize(int pixels) { setSize(pixels, pixels); }
 
 void ExportDialog::browse() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), path_->text());
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export video"), path_->text().isEmpty() ? dialogFolder() : path_->text());
+    rememberFolder(path);
     if (!path.isEmpty()) path_->setText(path);
 }
 
@@ -122,13 +236,7 @@ bool ExportDialog::startExport() {
         timeline::Sequence sequence;
         sequence.frames = timeline_->frames();
         const std::vector<double> durations = timeline::frameDurations(animation, sequence);
-        video::ExportSettings settings;
-        settings.encoder.codec = video::parseCodec(codec_->currentText().toStdString(), "codec");
-        settings.encoder.width = settings.encoder.height = size_->value();
-        settings.encoder.fps = fps_->value();
-        settings.encoder.crf = crf_->value();
-        settings.overlay.captions = captions_->isChecked();
-        settings.overlay.progressBar = bar_->isChecked();
+        video::ExportSettings settings = exportSettings();
         auto flag = std::make_shared<std::atomic<bool>>(false);
         cancelFlag_ = flag;
         QPointer<ExportDialog> self(this);

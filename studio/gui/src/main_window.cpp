@@ -21,6 +21,7 @@
 #include "comparison_panel.h"
 #include "edit_runner.h"
 #include "edit_workspace.h"
+#include "file_folders.h"
 #ifdef TFS_STUDIO_HAVE_EXPORT
 #include "export_dialog.h"
 #endif
@@ -128,16 +129,18 @@ void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open Volume..."), QKeySequence::Open, this, [this] {
         const QString path = QFileDialog::getOpenFileName(
-            this, tr("Open volume"), {},
+            this, tr("Open volume"), dialogFolder(),
             tr("Volumes (*.nhdr *.nrrd *.mhd *.mha *.nii *.nii.gz *.vti);;All files (*)"));
+        rememberFolder(path);
         if (!path.isEmpty()) openVolume(path);
     });
-    file->addAction(
-        tr("Open &Project..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
-            const QString path =
-                QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("Projects (*.json)"));
-            if (!path.isEmpty()) openProject(path);
-        });
+    file->addAction(tr("Open &Project..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
+                    [this] {
+                        const QString path = QFileDialog::getOpenFileName(
+                            this, tr("Open project"), dialogFolder(), tr("Projects (*.json)"));
+                        rememberFolder(path);
+                        if (!path.isEmpty()) openProject(path);
+                    });
     file->addAction(tr("&Save Project..."), QKeySequence::Save, this,
                     &MainWindow::saveCurrentProject);
     [[maybe_unused]] QAction* exportAction =
@@ -242,7 +245,9 @@ bool MainWindow::maybeSave(const QString& action) {
 bool MainWindow::saveCurrentProject() {
     QString path = projectPath_;
     if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("Projects (*.json)"));
+        path = QFileDialog::getSaveFileName(this, tr("Save project"), dialogFolder(),
+                                            tr("Projects (*.json)"));
+    rememberFolder(path);
     return !path.isEmpty() && saveProject(path);
 }
 

@@ -1,6 +1,7 @@
 #include "render_controller.h"
 
 #include "studio_model.h"
+#include "undo_commands.h"
 
 namespace tfs::gui {
 
@@ -23,9 +24,11 @@ RenderController::RenderController(StudioModel* model, QObject* parent)
     connect(model_, &StudioModel::historyChanged, this, &RenderController::renderMissingThumbnails);
 }
 
-void RenderController::setViewportSizes(int full, int interactive) {
+void RenderController::setViewportSizes(int full, int interactive, bool rerender) {
+    const bool changed = full != fullSize_;
     fullSize_ = full;
     interactiveSize_ = interactive;
+    if (rerender && changed) renderViewport(fullSize_);
 }
 
 void RenderController::setCamera(const Camera& camera, bool interactive) {
@@ -33,6 +36,18 @@ void RenderController::setCamera(const Camera& camera, bool interactive) {
     renderViewport(interactive ? interactiveSize_ : fullSize_);
     // Sources follow the camera once the drag ends (their masks belong to the old view).
     if (!interactive) renderAllSources();
+}
+
+void RenderController::moveCamera(const Camera& before, const Camera& after, const QString& text,
+                                  bool zoomStep) {
+    const bool same = before.azimuth == after.azimuth && before.elevation == after.elevation &&
+                      before.roll == after.roll && before.zoom == after.zoom &&
+                      before.projection == after.projection && before.viewAngle == after.viewAngle;
+    if (same) {  // a click without a drag: still back to full resolution, but no undo step
+        setCamera(after, false);
+        return;
+    }
+    model_->undoStack()->push(new SetCameraCommand(this, before, after, text, zoomStep));
 }
 
 void RenderController::renderViewport(int size) {

@@ -17,13 +17,19 @@ class RenderController : public QObject {
   public:
     RenderController(StudioModel* model, QObject* parent = nullptr);
 
-    /// Moves the common camera; interactive = the user is still dragging.
+    /// Moves the common camera; interactive = the user is still dragging. Not undoable.
     void setCamera(const Camera& camera, bool interactive);
+    /// A finished camera move as one undo step (renders `after` at full resolution).
+    void moveCamera(const Camera& before, const Camera& after, const QString& text,
+                    bool zoomStep = false);
     [[nodiscard]] AsyncRenderer* renderer() { return &renderer_; }
     [[nodiscard]] const QImage& viewportImage() const { return viewport_; }
-    /// Size of the full-resolution viewport image and of the one shown while dragging.
-    void setViewportSizes(int full, int interactive);
+    /// Size of the full-resolution viewport image and of the one shown while dragging;
+    /// `rerender`: render the view again at the new size when it changed.
+    void setViewportSizes(int full, int interactive, bool rerender = false);
     [[nodiscard]] int lastViewportSize() const { return lastViewportSize_; }
+    [[nodiscard]] int fullViewportSize() const { return fullSize_; }
+    [[nodiscard]] int interactiveViewportSize() const { return interactiveSize_; }
 
   signals:
     void viewportRendered(const QImage& image);

@@ -176,6 +176,8 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
     if (ExportDialog* dialog = window.exportDialog()) {
         const QString video = QDir::temp().filePath("tfstudio-tour.mp4");
         dialog->setOutputPath(video);
+        // 16:9 and small: the tour's seconds (the dialog opens on 1080p).
+        dialog->setSize(256, 144);
         dialog->show();
         if (!dialog->startExport() || !waitUntil([&] { return !dialog->running(); }, 120000) ||
             !dialog->lastError().isEmpty())

@@ -24,8 +24,13 @@ void select(QComboBox* box, int value) {
 
 SegmentTable::SegmentTable(QWidget* parent) : QTableWidget(0, 4, parent) {
     setHorizontalHeaderLabels({tr("Segment"), tr("Method"), tr("Frames"), tr("Easing")});
-    horizontalHeader()->setStretchLastSection(true);
+    // Columns share the width the table gets (no title behind a horizontal scroll bar), and the
+    // table asks for at least the room of every title.
+    horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     verticalHeader()->hide();
+    int titles = 2 * frameWidth();
+    for (int c = 0; c < columnCount(); ++c) titles += horizontalHeader()->sectionSizeHint(c);
+    setMinimumWidth(titles);
 }
 
 void SegmentTable::addRow(int row) {

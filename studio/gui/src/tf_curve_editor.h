@@ -1,8 +1,11 @@
 #pragma once
-// The 1D TF editor: the opacity curve over the volume's log histogram and the colour stops on a
-// bar below it. Drag a point to move it, double-click to add one, right-click to delete one;
-// double-click a colour stop to pick its colour. While dragging, tfChanging() previews; the
-// release sends tfEdited() once, so a drag is one undo step.
+// The 1D TF editor: the opacity curve over the volume's log histogram, a value axis in the
+// data's units and the colour stops on a bar below it. Drag a point to move it, double-click to
+// add one, right-click to delete one; double-click a colour stop to pick its colour. A click
+// selects a point (TfPointEditor types its numbers); the line above the plot reads out the
+// value and opacity under the cursor. While dragging, tfChanging() previews; the release sends
+// tfEdited() once, so a drag is one undo step. The value range shown (the window) is the data's
+// unless setRange() narrows it.
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -20,7 +23,29 @@ class TfCurveEditor : public QWidget {
     [[nodiscard]] const TransferFunction1D& tf() const { return tf_; }
     /// Counts in equal bins over [lo, hi] (drawn on a log scale) and the value range shown.
     void setHistogram(std::vector<std::size_t> counts, double lo, double hi);
+    /// The value range shown (the window); the TF itself is unchanged.
     void setRange(double lo, double hi);
+    [[nodiscard]] double rangeLow() const { return lo_; }
+    [[nodiscard]] double rangeHigh() const { return hi_; }
+    /// The data's range (the histogram's), which the window returns to on fitRange().
+    [[nodiscard]] double dataLow() const { return dataLo_; }
+    [[nodiscard]] double dataHigh() const { return dataHi_; }
+    void fitRange() { setRange(dataLo_, dataHi_); }
+    /// The unit of the value axis ("HU" for CT; empty for plain data values).
+    void setUnit(const QString& unit);
+    [[nodiscard]] const QString& unit() const { return unit_; }
+    /// The value axis's tick positions (round numbers inside the window) and their labels.
+    [[nodiscard]] std::vector<double> valueTicks() const;
+    [[nodiscard]] static QString tickLabel(double value);
+    /// What the line above the plot shows for the cursor (empty when it is elsewhere).
+    [[nodiscard]] const QString& readout() const { return readout_; }
+
+    /// The selected opacity point (-1 when none).
+    [[nodiscard]] int selectedPoint() const { return selected_; }
+    void selectPoint(int index);
+    /// Moves an opacity point to (value, alpha), kept between its neighbours and in 0..1: one
+    /// undo step (tfChanging then tfEdited).
+    void setPoint(int index, double value, double alpha);
     /// Whether a histogram has arrived (it is computed by a worker after the volume opens).
     [[nodiscard]] bool hasHistogram() const { return !histogram_.empty(); }
     QSize sizeHint() const override { return {640, 300}; }
@@ -31,6 +56,8 @@ class TfCurveEditor : public QWidget {
     [[nodiscard]] QRectF colourArea() const;
 
   signals:
+    void selectionChanged(int index);
+    void rangeChanged(double lo, double hi);
     void tfChanging(const tfs::TransferFunction1D& tf);
     void tfEdited(const tfs::TransferFunction1D& before, const tfs::TransferFunction1D& after);
 
@@ -40,17 +67,21 @@ class TfCurveEditor : public QWidget {
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
   private:
     [[nodiscard]] double toValue(double px) const;
     [[nodiscard]] double toPx(double value) const;
     [[nodiscard]] int hitOpacity(QPointF pos) const;
     [[nodiscard]] int hitColour(QPointF pos) const;
+    void updateReadout(QPointF pos);
+    void drawAxes(QPainter& p) const;
 
     TransferFunction1D tf_, before_;
     std::vector<std::size_t> histogram_;
-    double lo_ = 0, hi_ = 1;
-    int dragOpacity_ = -1, dragColour_ = -1;
+    double lo_ = 0, hi_ = 1, dataLo_ = 0, dataHi_ = 1;
+    QString unit_, readout_;
+    int dragOpacity_ = -1, dragColour_ = -1, selected_ = -1;
 };
 
 }  // namespace tfs::gui

@@ -10,13 +10,17 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "file_folders.h"
 #include "histogram_2d.h"
+#include "history_labels.h"
 #include "qt_image.h"
 #include "render_controller.h"
 #include "studio_model.h"
 #include "tf_curve_editor.h"
+#include "tf_point_editor.h"
 #include "tf_widget_editor.h"
 #include "tfs/io/volume_io.h"
+#include "tfs/tf/presets.h"
 #include "tfs/tf/tf_io.h"
 #include "undo_commands.h"
 #include "viewport_widget.h"
@@ -30,6 +34,7 @@ TfPanel::TfPanel(StudioModel* model, RenderController* renders, QWidget* parent)
       editor_(new TfCurveEditor(this)),
       widgets_(new TfWidgetEditor(this)),
       pages_(new QStackedWidget(this)),
+      points_(new TfPointEditor(editor_, this)),
       view_(new ViewportWidget(this)),
       note_(new QLabel(this)) {
     auto* importButton = new QPushButton(tr("Import preset..."), this);
@@ -46,6 +51,7 @@ TfPanel::TfPanel(StudioModel* model, RenderController* renders, QWidget* parent)
     auto* left = new QVBoxLayout;
     left->addWidget(new QLabel(tr("<b>Target TF</b>"), this));
     left->addWidget(pages_, 1);
+    left->addWidget(points_);
     left->addWidget(note_);
     left->addLayout(buttons);
     auto* layout = new QHBoxLayout(this);
@@ -53,13 +59,15 @@ TfPanel::TfPanel(StudioModel* model, RenderController* renders, QWidget* parent)
     layout->addWidget(view_, 2);
 
     connect(importButton, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import TF preset"), {},
-                                                          tr("ParaView presets (*.json)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import TF preset"), dialogFolder(), tr("ParaView presets (*.json)"));
+        rememberFolder(path);
         if (!path.isEmpty()) importPreset(path);
     });
     connect(exportButton, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export TF preset"), {},
-                                                          tr("ParaView presets (*.json)"));
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export TF preset"), dialogFolder(), tr("ParaView presets (*.json)"));
+        rememberFolder(path);
         if (!path.isEmpty()) exportPreset(path);
     });
     connect(toSource, &QPushButton::clicked, this, [this] {
@@ -70,23 +78,24 @@ TfPanel::TfPanel(StudioModel* model, RenderController* renders, QWidget* parent)
             [this](const TransferFunction1D& tf) { model_->setTargetTf(tf); });
     connect(editor_, &TfCurveEditor::tfEdited, this,
             [this](const TransferFunction1D& before, const TransferFunction1D& after) {
-                model_->undoStack()->push(
-                    new SetTargetTfCommand(model_, before, after, tr("Edit TF curve")));
-                model_->addHistory(after, tr("curve"));
+                const QString what = describeCurveChange(before, after, editor_->unit());
+                model_->undoStack()->push(new SetTargetTfCommand(model_, before, after, what));
+                model_->addHistory(after, what);
             });
     connect(widgets_, &TfWidgetEditor::tfChanging, this,
             [this](const TransferFunction2D& tf) { model_->setTargetTf(tf); });
     connect(widgets_, &TfWidgetEditor::tfEdited, this,
             [this](const TransferFunction2D& before, const TransferFunction2D& after) {
-                model_->undoStack()->push(
-                    new SetTargetTfCommand(model_, before, after, tr("Edit TF widgets")));
-                model_->addHistory(after, tr("widgets"));
+                const QString what = describeWidgetChange(before, after);
+                model_->undoStack()->push(new SetTargetTfCommand(model_, before, after, what));
+                model_->addHistory(after, what);
             });
     connect(model_, &StudioModel::targetChanged, this, &TfPanel::syncFromModel);
     connect(model_, &StudioModel::volumeChanged, this, &TfPanel::loadHistogram);
     connect(renders, &RenderController::viewportRendered, view_, &ViewportWidget::setImage);
     connect(view_, &ViewportWidget::cameraEdited, renders,
             [renders](const Camera& c, bool interactive) { renders->setCamera(c, interactive); });
+    connectCameraMoves(view_, model_, renders);
     connect(model_, &StudioModel::cameraChanged, this,
             [this] { view_->setCamera(model_->camera()); });
     view_->setCamera(model_->camera());
@@ -97,6 +106,7 @@ void TfPanel::syncFromModel() {
     if (!tf) return;
     if (const auto* one = std::get_if<TransferFunction1D>(&*tf)) {
         pages_->setCurrentWidget(editor_);
+        points_->show();
         editor_->setTf(*one);
         note_->setText(
             tr("Opacity over the log histogram. Drag points to move them, "
@@ -104,6 +114,7 @@ void TfPanel::syncFromModel() {
                "stop to pick its colour."));
     } else {
         pages_->setCurrentWidget(widgets_);
+        points_->hide();
         widgets_->setTf(std::get<TransferFunction2D>(*tf));
         note_->setText(
             tr("Triangle widgets over data value x gradient magnitude. Drag the apex "
@@ -116,6 +127,9 @@ void TfPanel::loadHistogram() {
     auto volume = model_->volume();
     if (!volume) return;
     widgets_->setRange(volume->valueMin(), volume->valueMax(), volume->gradientMax());
+    // Hounsfield units where the volume is CT (by the rule that picks its default preset).
+    editor_->setUnit(defaultPresetName(volume->volume()).rfind("ct", 0) == 0 ? tr("HU")
+                                                                             : QString());
     auto* watcher = new QFutureWatcher<VolumeInfo>(this);
     connect(watcher, &QFutureWatcher<VolumeInfo>::finished, this, [this, watcher] {
         const VolumeInfo info = watcher->result();

@@ -11,6 +11,7 @@ namespace tfs::gui {
 class RenderController;
 class StudioModel;
 class TfCurveEditor;
+class TfPointEditor;
 class TfWidgetEditor;
 class ViewportWidget;
 
@@ -21,6 +22,7 @@ class TfPanel : public QWidget {
 
     [[nodiscard]] TfCurveEditor* editor() const { return editor_; }
     [[nodiscard]] TfWidgetEditor* widgetEditor() const { return widgets_; }
+    [[nodiscard]] TfPointEditor* pointEditor() const { return points_; }
     /// Reads a preset into the target (undoable); error() on a bad file. Returns success.
     bool importPreset(const QString& path);
     /// Writes the target as a preset (atomic); error() when it cannot. Returns success.
@@ -34,6 +36,7 @@ class TfPanel : public QWidget {
     TfCurveEditor* editor_;
     TfWidgetEditor* widgets_;
     QStackedWidget* pages_;
+    TfPointEditor* points_;
     ViewportWidget* view_;
     QLabel* note_;
 };

@@ -9,6 +9,8 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
@@ -145,8 +147,19 @@ void TimelinePanel::buildLayout() {
     right->addWidget(preview_, 1);
     right->addWidget(ruler_);
     right->addLayout(playRow);
+    // The controls scroll rather than hold the window taller than a laptop screen.
+    auto* controls = new QWidget(this);
+    controls->setLayout(left);
+    left->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(controls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(controls->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width());
     auto* middle = new QHBoxLayout;
-    middle->addLayout(left, 2);
+    middle->addWidget(scroll, 2);
     middle->addLayout(right, 3);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("<b>Keyframes</b>"), this));

@@ -1,5 +1,6 @@
 #include "undo_commands.h"
 
+#include "render_controller.h"
 #include "studio_model.h"
 
 namespace tfs::gui {
@@ -46,5 +47,22 @@ RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyfra
 
 void RemoveKeyframeCommand::undo() { timeline_->restoreKeyframe(removed_); }
 void RemoveKeyframeCommand::redo() { removed_ = timeline_->removeKeyframe(keyframe_); }
+
+SetCameraCommand::SetCameraCommand(RenderController* renders, const Camera& before,
+                                   const Camera& after, const QString& text, bool zoomStep)
+    : QUndoCommand(text), renders_(renders), before_(before), after_(after), zoomStep_(zoomStep) {
+    sinceLast_.start();
+}
+
+void SetCameraCommand::undo() { renders_->setCamera(before_, false); }
+void SetCameraCommand::redo() { renders_->setCamera(after_, false); }
+
+bool SetCameraCommand::mergeWith(const QUndoCommand* other) {
+    const auto* next = static_cast<const SetCameraCommand*>(other);
+    if (sinceLast_.elapsed() > kMergeMs) return false;
+    after_ = next->after_;
+    sinceLast_.restart();
+    return true;
+}
 
 }  // namespace tfs::gui

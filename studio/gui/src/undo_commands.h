@@ -1,14 +1,17 @@
 #pragma once
 // Undoable changes of the document: the target TF (edits, TF editor, history), a source TF,
-// a keyframe's hold (retiming on the timeline) and the removal of a keyframe.
+// a keyframe's hold (retiming on the timeline), the removal of a keyframe and camera moves.
+#include <QElapsedTimer>
 #include <QUndoCommand>
 #include <optional>
 
+#include "tfs/core/camera.h"
 #include "tfs/tf/transfer_function.h"
 #include "timeline_model.h"
 
 namespace tfs::gui {
 
+class RenderController;
 class StudioModel;
 
 class SetTargetTfCommand : public QUndoCommand {
@@ -61,6 +64,26 @@ class RemoveKeyframeCommand : public QUndoCommand {
     TimelineModel* timeline_;
     int keyframe_;
     RemovedKeyframe removed_;
+};
+
+/// A camera move: a whole drag, a view button, the best viewpoint. Wheel steps in quick
+/// succession merge into one (a turn of the wheel is many events).
+class SetCameraCommand : public QUndoCommand {
+  public:
+    SetCameraCommand(RenderController* renders, const Camera& before, const Camera& after,
+                     const QString& text, bool zoomStep);
+    void undo() override;
+    void redo() override;
+    int id() const override { return zoomStep_ ? kZoomId : -1; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+  private:
+    static constexpr int kZoomId = 0x7a6f6f6d;
+    static constexpr int kMergeMs = 800;
+    RenderController* renders_;
+    Camera before_, after_;
+    bool zoomStep_;
+    QElapsedTimer sinceLast_;
 };
 
 }  // namespace tfs::gui

@@ -10,7 +10,7 @@ namespace tfs::gui {
 
 void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> volume,
                        TransferFunction tf, std::vector<SelectedFeature> features, double zoom,
-                       std::function<void(const Camera&, double)> onDone,
+                       std::function<void(const ViewScore&)> onDone,
                        std::function<void(const QString&)> onError) {
     QPointer<QObject> guard(context);
     (void)QtConcurrent::run([=] {
@@ -30,7 +30,7 @@ void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> v
         QMetaObject::invokeMethod(guard, [=] {
             if (!guard) return;
             if (error.isEmpty())
-                onDone(best.camera, best.score);
+                onDone(best);
             else
                 onError(error);
         });

@@ -14,7 +14,7 @@ namespace tfs::gui {
 /// ends; nothing is called once `context` is gone.
 void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> volume,
                        TransferFunction tf, std::vector<SelectedFeature> features, double zoom,
-                       std::function<void(const Camera&, double score)> onDone,
+                       std::function<void(const ViewScore&)> onDone,
                        std::function<void(const QString&)> onError);
 
 }  // namespace tfs::gui

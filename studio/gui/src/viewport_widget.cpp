@@ -2,16 +2,39 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QSettings>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 
+#include "render_controller.h"
+#include "studio_model.h"
+#include "tfs/core/camera_motion.h"
+#include "tfs/core/views.h"
+
 namespace tfs::gui {
+namespace {
+
+constexpr double kDegreesPerPixel = 0.5;  // a drag across the viewport turns the head round
+constexpr double kMinZoom = 0.2, kMaxZoom = 20.0;
+
+}  // namespace
+
+OrbitMode orbitMode() {
+    return QSettings().value("view/orbit").toString() == "trackball" ? OrbitMode::Trackball
+                                                                     : OrbitMode::Turntable;
+}
+
+void setOrbitMode(OrbitMode mode) {
+    QSettings().setValue("view/orbit", mode == OrbitMode::Trackball ? "trackball" : "turntable");
+}
 
 ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
     setMinimumSize(160, 160);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     placeholder_ = tr("Open a volume (File > Open Volume or drop a file here)");
+    setToolTip(tr("Left drag: rotate; right drag or wheel: zoom"));
 }
 
 void ViewportWidget::setImage(const QImage& image) {
@@ -44,33 +67,79 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
-    if (event->button() != Qt::LeftButton) return;
-    dragging_ = true;
+    if (dragButton_ != Qt::NoButton) return;
+    if (event->button() != Qt::LeftButton && event->button() != Qt::RightButton) return;
+    dragButton_ = event->button();
+    dragStart_ = camera_;
+    mode_ = orbitMode();
     last_ = event->position().toPoint();
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
-    if (!dragging_) return;
+    if (dragButton_ == Qt::NoButton) return;
     const QPoint now = event->position().toPoint();
     const QPoint d = now - last_;
     last_ = now;
-    // Half a degree per pixel: a drag across the viewport turns the head round.
-    camera_.azimuth = std::remainder(camera_.azimuth - 0.5 * d.x(), 360.0);
-    camera_.elevation = std::clamp(camera_.elevation + 0.5 * d.y(), -90.0, 90.0);
+    if (d.isNull()) return;
+    if (dragButton_ == Qt::RightButton) {
+        // Up the screen magnifies, as a wheel turned away from the user.
+        camera_.zoom = std::clamp(camera_.zoom * std::pow(1.01, -d.y()), kMinZoom, kMaxZoom);
+    } else {
+        // The surface under the cursor follows it: dragging right turns the head to its left.
+        const double horizontal = -kDegreesPerPixel * d.x(), vertical = kDegreesPerPixel * d.y();
+        camera_ = mode_ == OrbitMode::Turntable ? turntable(camera_, up_, horizontal, vertical)
+                                                : trackball(camera_, horizontal, vertical);
+    }
     emit cameraEdited(camera_, true);
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
-    if (event->button() != Qt::LeftButton || !dragging_) return;
-    dragging_ = false;
-    emit cameraEdited(camera_, false);
+    if (event->button() != dragButton_) return;
+    dragButton_ = Qt::NoButton;
+    emit cameraMoved(dragStart_, camera_, false);
+}
+
+void ViewportWidget::resizeEvent(QResizeEvent*) {
+    emit shownSizeChanged(int(imageRect().width() * devicePixelRatioF()));
+}
+
+void ViewportWidget::showEvent(QShowEvent*) {
+    emit shownSizeChanged(int(imageRect().width() * devicePixelRatioF()));
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
-    camera_.zoom = std::clamp(camera_.zoom * std::pow(1.1, steps), 0.2, 20.0);
-    emit cameraEdited(camera_, false);
+    const Camera before = camera_;
+    camera_.zoom = std::clamp(camera_.zoom * std::pow(1.1, steps), kMinZoom, kMaxZoom);
+    emit cameraMoved(before, camera_, true);
     event->accept();
+}
+
+void connectCameraMoves(ViewportWidget* viewport, StudioModel* model, RenderController* renders) {
+    QObject::connect(viewport, &ViewportWidget::cameraMoved, renders,
+                     [renders](const Camera& before, const Camera& after, bool zoomOnly) {
+                         renders->moveCamera(before, after,
+                                             zoomOnly ? ViewportWidget::tr("Zoom")
+                                                      : ViewportWidget::tr("Rotate view"),
+                                             zoomOnly);
+                     });
+    const auto syncAxis = [viewport, model] {
+        if (model->volume()) viewport->setUpAxis(superiorAxis(model->volume()->volume()));
+    };
+    QObject::connect(model, &StudioModel::volumeChanged, viewport, syncAxis);
+    syncAxis();
+    // A window being resized sends many sizes: render once it settles.
+    auto* settle = new QTimer(viewport);
+    settle->setSingleShot(true);
+    settle->setInterval(150);
+    QObject::connect(viewport, &ViewportWidget::shownSizeChanged, settle,
+                     [settle](int) { settle->start(); });
+    QObject::connect(settle, &QTimer::timeout, renders, [viewport, renders] {
+        if (!viewport->isVisible()) return;
+        const int side = int(viewport->imageRect().width() * viewport->devicePixelRatioF());
+        const int full = std::clamp(side / 16 * 16, 128, kMaxViewportRender);
+        renders->setViewportSizes(full, std::max(96, full / 3 / 16 * 16), true);
+    });
 }
 
 }  // namespace tfs::gui

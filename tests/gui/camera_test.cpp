@@ -1,0 +1,174 @@
+// The camera as a user moves it: a turntable drag keeps the head upright (the sample CT's
+// superior axis up the image), a drag or a turn of the wheel is one undo step, view buttons and
+// the best viewpoint are undoable too, and the best viewpoint reports the angles of the view it
+// shows.
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QtTest>
+#include <cmath>
+
+#include "edit_workspace.h"
+#include "gui_test_support.h"
+#include "tfs/core/views.h"
+#include "viewport_widget.h"
+
+using namespace tfs;
+using namespace tfs::gui;
+using namespace tfs::gui::testing;
+
+namespace {
+
+bool sameCamera(const Camera& a, const Camera& b) {
+    return a.azimuth == b.azimuth && a.elevation == b.elevation && a.roll == b.roll &&
+           a.zoom == b.zoom && a.projection == b.projection;
+}
+
+double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+}  // namespace
+
+class CameraTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void turntableDragKeepsTheHeadUpAndUndoes();
+    void trackballDragMayRollTheView();
+    void wheelTurnIsOneUndoStep();
+    void viewButtonsAreUndoable();
+    void bestViewpointReportsTheShownAngles();
+    void cleanupTestCase();
+
+  private:
+    void drag(Qt::MouseButton button, QPoint by);
+
+    std::unique_ptr<MainWindow> window_;
+};
+
+void CameraTest::initTestCase() {
+    isolate("tfstudio-camera-tests");
+    window_ = windowOnSampleVolume();
+    QVERIFY(window_);
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::drag(Qt::MouseButton button, QPoint by) {
+    ViewportWidget* viewport = window_->editWorkspace()->viewport();
+    const QPoint c = viewport->rect().center();
+    QTest::mousePress(viewport, button, {}, c);
+    // Several small moves: the undo step must cover the drag, not the last event.
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(viewport, c + by * i / 4);
+    QTest::mouseRelease(viewport, button, {}, c + by);
+}
+
+void CameraTest::turntableDragKeepsTheHeadUpAndUndoes() {
+    StudioModel* model = window_->model();
+    window_->editWorkspace()->findChild<QComboBox*>("orbit-mode")->setCurrentIndex(0);
+    window_->editWorkspace()->findChild<QPushButton*>("view-anterior")->click();
+    QVERIFY(rendersIdle(*window_));
+    const Camera before = model->camera();
+    const int steps = model->undoStack()->index();
+    const auto up = superiorAxis(model->volume()->volume());
+    drag(Qt::LeftButton, {80, 0});
+    drag(Qt::LeftButton, {30, 40});
+    QCOMPARE(model->undoStack()->index(), steps + 2);
+    const CameraFrame f = makeFrame(model->camera(), {0, 0, 0}, 1.0);
+    QVERIFY(std::abs(dot(f.right, up)) < 1e-9);  // no roll: the horizon stays level
+    QVERIFY(dot(f.up, up) > 0.5);                // and the head up
+    // A horizontal drag turns about the superior axis: the view is no longer anterior.
+    const PatientAngles turned = patientAngles(model->volume()->volume(), model->camera());
+    QVERIFY(std::abs(turned.azimuth) > 20.0);
+    QVERIFY(turned.elevation > 5.0);
+    QVERIFY(rendersIdle(*window_));
+    model->undoStack()->undo();
+    model->undoStack()->undo();
+    QVERIFY(sameCamera(model->camera(), before));
+    QVERIFY(sameCamera(window_->editWorkspace()->viewport()->camera(), before));
+    QVERIFY(rendersIdle(*window_));
+    QCOMPARE(window_->renders()->lastViewportSize(), window_->renders()->fullViewportSize());
+}
+
+void CameraTest::trackballDragMayRollTheView() {
+    StudioModel* model = window_->model();
+    auto* orbit = window_->editWorkspace()->findChild<QComboBox*>("orbit-mode");
+    orbit->setCurrentIndex(1);
+    QCOMPARE(orbitMode(), OrbitMode::Trackball);
+    const auto up = superiorAxis(model->volume()->volume());
+    // Up and then sideways: a trackball turns about the image's axes, so the horizon tilts.
+    drag(Qt::LeftButton, {0, 120});
+    drag(Qt::LeftButton, {120, 0});
+    const CameraFrame f = makeFrame(model->camera(), {0, 0, 0}, 1.0);
+    QVERIFY(std::abs(dot(f.right, up)) > 0.1);
+    orbit->setCurrentIndex(0);
+    QCOMPARE(orbitMode(), OrbitMode::Turntable);
+    // The turntable straightens it on the next drag.
+    drag(Qt::LeftButton, {2, 0});
+    QVERIFY(std::abs(dot(makeFrame(model->camera(), {0, 0, 0}, 1.0).right, up)) < 1e-9);
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::wheelTurnIsOneUndoStep() {
+    StudioModel* model = window_->model();
+    ViewportWidget* viewport = window_->editWorkspace()->viewport();
+    const Camera before = model->camera();
+    const int steps = model->undoStack()->index();
+    const QPoint c = viewport->rect().center();
+    for (int i = 0; i < 3; ++i) {
+        QWheelEvent wheel(c, viewport->mapToGlobal(c), {}, {0, 120}, Qt::NoButton, {},
+                          Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(viewport, &wheel);
+    }
+    QCOMPARE(model->undoStack()->index(), steps + 1);
+    QVERIFY(std::abs(model->camera().zoom - before.zoom * std::pow(1.1, 3)) < 1e-9);
+    // A right drag up the screen zooms in too, as one more step.
+    drag(Qt::RightButton, {0, -40});
+    QCOMPARE(model->undoStack()->index(), steps + 2);
+    QVERIFY(model->camera().zoom > before.zoom * std::pow(1.1, 3) * 1.2);
+    model->undoStack()->undo();
+    model->undoStack()->undo();
+    QVERIFY(sameCamera(model->camera(), before));
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::viewButtonsAreUndoable() {
+    StudioModel* model = window_->model();
+    const Camera before = model->camera();
+    const int steps = model->undoStack()->index();
+    window_->editWorkspace()->findChild<QPushButton*>("view-left")->click();
+    QCOMPARE(model->undoStack()->index(), steps + 1);
+    const PatientAngles left = patientAngles(model->volume()->volume(), model->camera());
+    QVERIFY(std::abs(left.azimuth - 90.0) < 1e-6);
+    QVERIFY(rendersIdle(*window_));
+    model->undoStack()->undo();
+    QVERIFY(sameCamera(model->camera(), before));
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::bestViewpointReportsTheShownAngles() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    const int steps = model->undoStack()->index();
+    edit->bestViewpoint();
+    QVERIFY(
+        waitUntil([&] { return edit->statusLabel()->text().startsWith("best viewpoint"); }, 60000));
+    QCOMPARE(model->undoStack()->index(), steps + 1);
+    const PatientAngles shown = patientAngles(model->volume()->volume(), model->camera());
+    const QString text = edit->statusLabel()->text();
+    QVERIFY2(text.contains(QString("azimuth %1 ").arg(shown.azimuth, 0, 'f', 0)), qPrintable(text));
+    QVERIFY2(text.contains(QString("elevation %1 ").arg(shown.elevation, 0, 'f', 0)),
+             qPrintable(text));
+    // Upright: the sample CT's superior axis points up the image.
+    const auto up = superiorAxis(model->volume()->volume());
+    const CameraFrame f = makeFrame(model->camera(), {0, 0, 0}, 1.0);
+    if (std::abs(shown.elevation) < 89.0) QVERIFY(dot(f.up, up) > 0.0);
+    QVERIFY(rendersIdle(*window_));
+    model->undoStack()->undo();
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::cleanupTestCase() { window_.reset(); }
+
+QTEST_MAIN(CameraTest)
+#include "camera_test.moc"
