@@ -123,9 +123,20 @@ void TfEditorTest::windowNarrowsTheValuesShown() {
     // An empty window is refused.
     points_->windowHighBox()->setValue(-300);
     QCOMPARE(editor_->rangeHigh(), 600.0);
-    points_->findChild<QPushButton*>()->click();  // Fit data
-    QCOMPARE(editor_->rangeLow(), editor_->dataLow());
-    QCOMPARE(editor_->rangeHigh(), editor_->dataHigh());
+    points_->findChild<QPushButton*>()->click();  // Fit data: the data and every point
+    QVERIFY(editor_->rangeLow() <= editor_->dataLow());
+    QVERIFY(editor_->rangeHigh() >= editor_->dataHigh());
+    for (const OpacityPoint& o : target().opacity)
+        QVERIFY(o.x >= editor_->rangeLow() && o.x <= editor_->rangeHigh());
+    for (const ColorPoint& c : target().color)
+        QVERIFY(c.x >= editor_->rangeLow() && c.x <= editor_->rangeHigh());
+    // A fitted window follows a new TF whose points lie beyond the data (presets reach 3071 HU).
+    TransferFunction1D wide = target();
+    wide.opacity.back().x = editor_->dataHigh() + 500;
+    editor_->setTf(wide);
+    QCOMPARE(editor_->rangeHigh(), editor_->dataHigh() + 500);
+    editor_->setTf(target());
+    QCOMPARE(editor_->rangeHigh(), std::max(editor_->dataHigh(), target().color.back().x));
 }
 
 void TfEditorTest::readoutFollowsTheCursor() {

@@ -134,15 +134,18 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(sourcesBox);
     split->addWidget(targetBox);
-    // Half each: two sources side by side get squares as tall as their column allows, not a
-    // third of it (square images in narrow columns left most of the height empty).
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
     history_->setViewMode(QListView::IconMode);
     history_->setFlow(QListView::LeftToRight);
     history_->setWrapping(false);
-    history_->setIconSize({72, 72});
-    history_->setFixedHeight(104);  // a row of 72 px thumbnails with one line of text
+    history_->setIconSize({64, 64});
+    // Names say what changed and run long: two lines under each thumbnail, the rest elided
+    // (the tooltip has it all).
+    history_->setWordWrap(true);
+    history_->setTextElideMode(Qt::ElideRight);
+    history_->setGridSize({136, 98});
+    history_->setFixedHeight(108);  // a row of thumbnails with two lines of text
     history_->setToolTip(
         tr("History: double-click to make a TF the target; right-click to "
            "add it as a source"));

@@ -29,6 +29,7 @@ TfCurveEditor::TfCurveEditor(QWidget* parent) : QWidget(parent) {
 
 void TfCurveEditor::setTf(const TransferFunction1D& tf) {
     tf_ = tf;
+    if (fitted_) fitRange();  // a preset's points beyond the data stay in view
     if (selected_ >= int(tf_.opacity.size())) selectPoint(-1);
     update();
     emit selectionChanged(selected_);  // the selected point's numbers may have changed
@@ -38,10 +39,24 @@ void TfCurveEditor::setHistogram(std::vector<std::size_t> counts, double lo, dou
     histogram_ = std::move(counts);
     dataLo_ = lo;
     dataHi_ = hi > lo ? hi : lo + 1;
-    setRange(lo, hi);
+    fitRange();
+}
+
+void TfCurveEditor::fitRange() {
+    double lo = dataLo_, hi = dataHi_;
+    for (const OpacityPoint& o : tf_.opacity) lo = std::min(lo, o.x), hi = std::max(hi, o.x);
+    for (const ColorPoint& c : tf_.color) lo = std::min(lo, c.x), hi = std::max(hi, c.x);
+    fitted_ = true;
+    applyRange(lo, hi);
 }
 
 void TfCurveEditor::setRange(double lo, double hi) {
+    fitted_ = false;
+    applyRange(lo, hi);
+}
+
+void TfCurveEditor::applyRange(double lo, double hi) {
+    if (lo == lo_ && hi == hi_) return;
     lo_ = lo;
     hi_ = hi > lo ? hi : lo + 1;
     update();
@@ -51,6 +66,8 @@ void TfCurveEditor::setRange(double lo, double hi) {
 void TfCurveEditor::setUnit(const QString& unit) {
     unit_ = unit;
     update();
+    emit rangeChanged(lo_, hi_);  // the numbers shown elsewhere take the unit
+    emit selectionChanged(selected_);
 }
 
 void TfCurveEditor::selectPoint(int index) {

@@ -23,14 +23,17 @@ class TfCurveEditor : public QWidget {
     [[nodiscard]] const TransferFunction1D& tf() const { return tf_; }
     /// Counts in equal bins over [lo, hi] (drawn on a log scale) and the value range shown.
     void setHistogram(std::vector<std::size_t> counts, double lo, double hi);
-    /// The value range shown (the window); the TF itself is unchanged.
+    /// The value range shown (the window); the TF itself is unchanged. Until fitRange() the
+    /// window stays as set; a fitted one follows each new TF's points.
     void setRange(double lo, double hi);
     [[nodiscard]] double rangeLow() const { return lo_; }
     [[nodiscard]] double rangeHigh() const { return hi_; }
-    /// The data's range (the histogram's), which the window returns to on fitRange().
+    /// The data's range (the histogram's).
     [[nodiscard]] double dataLow() const { return dataLo_; }
     [[nodiscard]] double dataHigh() const { return dataHi_; }
-    void fitRange() { setRange(dataLo_, dataHi_); }
+    /// Shows the data's range and every point of the TF (a preset's points may lie beyond the
+    /// data, e.g. at 3071 HU): what the window opens on and returns to.
+    void fitRange();
     /// The unit of the value axis ("HU" for CT; empty for plain data values).
     void setUnit(const QString& unit);
     [[nodiscard]] const QString& unit() const { return unit_; }
@@ -75,6 +78,7 @@ class TfCurveEditor : public QWidget {
     [[nodiscard]] int hitOpacity(QPointF pos) const;
     [[nodiscard]] int hitColour(QPointF pos) const;
     void updateReadout(QPointF pos);
+    void applyRange(double lo, double hi);
     void drawAxes(QPainter& p) const;
 
     TransferFunction1D tf_, before_;
@@ -82,6 +86,7 @@ class TfCurveEditor : public QWidget {
     double lo_ = 0, hi_ = 1, dataLo_ = 0, dataHi_ = 1;
     QString unit_, readout_;
     int dragOpacity_ = -1, dragColour_ = -1, selected_ = -1;
+    bool fitted_ = true;  ///< the window is fitRange()'s, not one the user chose
 };
 
 }  // namespace tfs::gui

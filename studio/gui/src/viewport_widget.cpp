@@ -31,7 +31,7 @@ void setOrbitMode(OrbitMode mode) {
 }
 
 ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(160, 160);
+    setMinimumSize(128, 128);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     placeholder_ = tr("Open a volume (File > Open Volume or drop a file here)");
     setToolTip(tr("Left drag: rotate; right drag or wheel: zoom"));
