@@ -16,7 +16,10 @@ std::string frameKey(const std::string& volumeKey, const TransferFunction& tf, c
       << volumeKey << '\n'
       << serializeTransferFunction(tf) << '\n'
       << c.azimuth << ',' << c.elevation << ',' << c.roll << ',' << c.zoom << ','
-      << static_cast<int>(c.projection) << ',' << c.viewAngle << '\n'
+      << static_cast<int>(c.projection) << ',' << c.viewAngle;
+    // Only a panned camera says so: the keys of every frame cached before pans stay valid.
+    if (c.panX != 0.0 || c.panY != 0.0) k << ",pan " << c.panX << ',' << c.panY;
+    k << '\n'
       << r.width << 'x' << r.height << ',' << r.samplesPerVoxel << ',' << r.opacityUnitDistance
       << ',' << r.background[0] << ',' << r.background[1] << ',' << r.background[2] << ','
       << r.shading.enabled << ',' << r.shading.ambient << ',' << r.shading.diffuse << ','

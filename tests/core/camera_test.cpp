@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tfs/core/error.h"
 
 namespace tfs {
@@ -16,6 +18,23 @@ TEST(Camera, DefaultLooksDownMinusZWithUpY) {
     EXPECT_NEAR(f.right[0], 1.0, kTol);
     EXPECT_NEAR(f.halfHeight, 10.0, kTol);
     EXPECT_GT(f.position[2], 10.0);  // outside the bounding sphere
+}
+
+TEST(Camera, PanShiftsTheViewAlongItsOwnAxes) {
+    Camera c;
+    c.azimuth = 30;
+    c.elevation = 20;
+    const CameraFrame f = makeFrame(c, {1, 2, 3}, 10.0);
+    c.panX = 0.5;
+    c.panY = -0.25;
+    const CameraFrame p = makeFrame(c, {1, 2, 3}, 10.0);
+    for (int q = 0; q < 3; ++q) {
+        EXPECT_NEAR(p.direction[q], f.direction[q], kTol);
+        EXPECT_NEAR(p.position[q], f.position[q] + 5.0 * f.right[q] - 2.5 * f.up[q], 1e-9);
+    }
+    EXPECT_FALSE(c == Camera{});  // equality sees the pan
+    c.panY = std::nan("");
+    EXPECT_THROW(makeFrame(c, {0, 0, 0}, 1.0), InputError);
 }
 
 TEST(Camera, AzimuthNinetyMovesCameraToPlusX) {

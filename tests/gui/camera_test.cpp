@@ -19,10 +19,7 @@ using namespace tfs::gui::testing;
 
 namespace {
 
-bool sameCamera(const Camera& a, const Camera& b) {
-    return a.azimuth == b.azimuth && a.elevation == b.elevation && a.roll == b.roll &&
-           a.zoom == b.zoom && a.projection == b.projection;
-}
+bool sameCamera(const Camera& a, const Camera& b) { return a == b; }
 
 double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -38,6 +35,7 @@ class CameraTest : public QObject {
     void trackballDragMayRollTheView();
     void wheelTurnIsOneUndoStep();
     void viewButtonsAreUndoable();
+    void middleDragPans();
     void bestViewpointReportsTheShownAngles();
     void cleanupTestCase();
 
@@ -142,6 +140,33 @@ void CameraTest::viewButtonsAreUndoable() {
     QVERIFY(std::abs(left.azimuth - 90.0) < 1e-6);
     QVERIFY(rendersIdle(*window_));
     model->undoStack()->undo();
+    QVERIFY(sameCamera(model->camera(), before));
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::middleDragPans() {
+    StudioModel* model = window_->model();
+    const Camera before = model->camera();
+    const int steps = model->undoStack()->index();
+    drag(Qt::MiddleButton, {40, -20});
+    QCOMPARE(model->undoStack()->index(), steps + 1);
+    // The volume follows the cursor: right and up on the screen, so the view moved left, down.
+    QVERIFY(model->camera().panX < before.panX - 0.01);
+    QVERIFY(model->camera().panY < before.panY - 0.005);
+    QCOMPARE(model->camera().azimuth, before.azimuth);  // a pan turns nothing
+    // Shift+left drag pans too.
+    ViewportWidget* viewport = window_->editWorkspace()->viewport();
+    const QPoint c = viewport->rect().center();
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::ShiftModifier, c);
+    QTest::mouseMove(viewport, c + QPoint(-40, 20));
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ShiftModifier, c + QPoint(-40, 20));
+    QVERIFY(std::abs(model->camera().panX - before.panX) < 1e-9);
+    QCOMPARE(model->camera().azimuth, before.azimuth);
+    // A standard view is centred again.
+    window_->editWorkspace()->findChild<QPushButton*>("view-anterior")->click();
+    QCOMPARE(model->camera().panX, 0.0);
+    QVERIFY(rendersIdle(*window_));
+    for (int i = 0; i < 3; ++i) model->undoStack()->undo();
     QVERIFY(sameCamera(model->camera(), before));
     QVERIFY(rendersIdle(*window_));
 }

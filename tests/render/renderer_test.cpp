@@ -94,6 +94,21 @@ TEST(Renderer, AzimuthTurnsTheSceneAboutViewUp) {
     EXPECT_NEAR(side.cx, 48.0, 1.0);
 }
 
+TEST(Renderer, PanMovesTheSceneAcrossTheImage) {
+    // The view height spans the bounding sphere's diameter: a pan of 0.5 radii to the right
+    // moves the scene a quarter of the image to the left, 0.5 up moves it a quarter down.
+    const PreparedVolume vol(test::sphere(40, 8.0));
+    const auto tf = test::stepTf(400, 600, 1.0, {1, 1, 1});
+    const auto centred = measure(render(vol, tf, Camera{}, unshaded(96)));
+    Camera panned;
+    panned.panX = 0.5;
+    panned.panY = 0.5;
+    const auto moved = measure(render(vol, tf, panned, unshaded(96)));
+    EXPECT_NEAR(moved.cx, centred.cx - 24.0, 1.0);
+    EXPECT_NEAR(moved.cy, centred.cy + 24.0, 1.0);
+    EXPECT_NEAR(moved.area, centred.area, centred.area * 0.02);  // moved, not scaled
+}
+
 TEST(Renderer, AnisotropicSpacingKeepsPhysicalAspect) {
     // A voxel sphere with 2 mm slices is a 2:1 ellipsoid in space; seen from the side (azimuth
     // 90: +Z runs horizontally) its silhouette is twice as wide as tall.

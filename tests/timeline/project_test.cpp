@@ -82,6 +82,21 @@ TEST_F(ProjectTest, ReadsTheIssueFormAndRoundTrips) {
     EXPECT_NE(readFile(dir / "copy.json").find("\"tf/a.json\""), std::string::npos);
 }
 
+TEST_F(ProjectTest, APannedCameraRoundTripsAndABadPanIsRefused) {
+    Animation a = parseProject(text(), dir, "p.json");
+    EXPECT_EQ(a.camera.panX, 0.0);
+    EXPECT_EQ(serializeProject(a, dir).find("pan"), std::string::npos);  // unpanned: no key
+    a.camera.panX = 0.25;
+    a.camera.panY = -0.5;
+    saveProject(dir / "panned.json", a);
+    const Animation b = loadProject(dir / "panned.json");
+    EXPECT_EQ(b.camera.panX, 0.25);
+    EXPECT_EQ(b.camera.panY, -0.5);
+    std::string bad = text();
+    bad.replace(bad.find(R"("zoom": 1.5})"), 12, R"("zoom": 1.5, "pan": [1]})");
+    EXPECT_NE(error(bad).find("camera.pan"), std::string::npos) << error(bad);
+}
+
 TEST(TweenMethods, NamesRoundTripAndAnUnknownOneListsThem) {
     EXPECT_STREQ(toString(TweenMethod::OptimalTransport), "ot");
     for (TweenMethod m :

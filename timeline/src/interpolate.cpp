@@ -101,6 +101,8 @@ Camera lerp(const Camera& a, const Camera& b, double t) {
     c.roll = angle(a.roll, b.roll);
     c.zoom = a.zoom * std::pow(b.zoom / a.zoom, t);
     c.viewAngle = (1.0 - t) * a.viewAngle + t * b.viewAngle;
+    c.panX = (1.0 - t) * a.panX + t * b.panX;
+    c.panY = (1.0 - t) * a.panY + t * b.panY;
     return c;
 }
 

@@ -148,6 +148,14 @@ Camera parseCamera(const json& j, const std::string& what, const std::string& fi
                                    "' (expected orthographic or perspective)");
     c.viewAngle = j.value("view_angle", 30.0);
     if (!(c.zoom > 0)) throw InputError(what, field + ".zoom: must be > 0");
+    if (j.contains("pan")) {
+        const json& p = j["pan"];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+            !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+            throw InputError(what, field + ".pan: must be [x, y] in bounding radii");
+        c.panX = p[0].get<double>();
+        c.panY = p[1].get<double>();
+    }
     return c;
 }
 
@@ -182,6 +190,7 @@ std::vector<int> wholeNumbers(const json& object, const char* key, const std::st
 json cameraJson(const Camera& c, const std::optional<NamedView>& view = std::nullopt) {
     json j{{"azimuth", c.azimuth}, {"elevation", c.elevation}, {"roll", c.roll}, {"zoom", c.zoom}};
     if (view) j = {{"view", toString(*view)}, {"zoom", c.zoom}};
+    if (c.panX != 0.0 || c.panY != 0.0) j["pan"] = {c.panX, c.panY};
     if (c.projection == Projection::Perspective) {
         j["projection"] = "perspective";
         j["view_angle"] = c.viewAngle;

@@ -8,10 +8,7 @@
 namespace tfs::timeline {
 namespace {
 
-bool sameCamera(const Camera& a, const Camera& b) {
-    return a.azimuth == b.azimuth && a.elevation == b.elevation && a.roll == b.roll &&
-           a.zoom == b.zoom && a.projection == b.projection && a.viewAngle == b.viewAngle;
-}
+bool sameCamera(const Camera& a, const Camera& b) { return a == b; }
 
 }  // namespace
 

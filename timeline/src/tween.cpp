@@ -46,6 +46,7 @@ std::string cameraText(const Camera& c) {
     o.precision(17);
     o << c.azimuth << ',' << c.elevation << ',' << c.roll << ',' << c.zoom << ','
       << static_cast<int>(c.projection) << ',' << c.viewAngle;
+    if (c.panX != 0.0 || c.panY != 0.0) o << ",pan " << c.panX << ',' << c.panY;
     return o.str();
 }
 

@@ -28,8 +28,8 @@ Vec cross(const Vec& a, const Vec& b) {
 
 CameraFrame makeFrame(const Camera& camera, const Vec& centre, double radius) {
     if (!std::isfinite(camera.azimuth) || !std::isfinite(camera.elevation) ||
-        !std::isfinite(camera.roll))
-        throw InputError("camera angles must be finite numbers");
+        !std::isfinite(camera.roll) || !std::isfinite(camera.panX) || !std::isfinite(camera.panY))
+        throw InputError("camera angles and pan must be finite numbers");
     if (!(camera.zoom > 0.0) || !std::isfinite(camera.zoom))
         throw InputError("camera zoom must be a positive number, got " +
                          std::to_string(camera.zoom));
@@ -65,6 +65,8 @@ CameraFrame makeFrame(const Camera& camera, const Vec& centre, double radius) {
         f.position = {centre[0] + toEye[0] * distance, centre[1] + toEye[1] * distance,
                       centre[2] + toEye[2] * distance};
     }
+    for (int q = 0; q < 3; ++q)
+        f.position[q] += (camera.panX * f.right[q] + camera.panY * f.up[q]) * radius;
     return f;
 }
 

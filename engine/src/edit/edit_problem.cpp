@@ -15,10 +15,7 @@
 namespace tfs {
 namespace {
 
-bool sameView(const Camera& a, const Camera& b) {
-    return a.azimuth == b.azimuth && a.elevation == b.elevation && a.roll == b.roll &&
-           a.zoom == b.zoom && a.projection == b.projection && a.viewAngle == b.viewAngle;
-}
+bool sameView(const Camera& a, const Camera& b) { return a == b; }
 
 // The distinct source TFs (a TF used by several operations is one weight of the linear search).
 struct DistinctTfs {

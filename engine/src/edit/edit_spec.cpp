@@ -66,7 +66,8 @@ class SpecReader {
     }
 
     Camera camera(const json& j, const std::string& where) const {
-        allowOnly(j, where, {"azimuth", "elevation", "roll", "zoom", "perspective", "view_angle"});
+        allowOnly(j, where,
+                  {"azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
         Camera c;
         c.azimuth = number(j, "azimuth", where, 0);
         c.elevation = number(j, "elevation", where, 0);
@@ -76,6 +77,13 @@ class SpecReader {
         if (j.contains("perspective") && j["perspective"].get<bool>())
             c.projection = Projection::Perspective;
         if (!(c.zoom > 0)) fail(where, "'zoom' must be positive");
+        if (j.contains("pan")) {
+            const json& p = j["pan"];
+            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+                fail(where, "'pan' is [x, y] in bounding radii");
+            c.panX = p[0].get<double>();
+            c.panY = p[1].get<double>();
+        }
         return c;
     }
 

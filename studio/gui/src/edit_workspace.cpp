@@ -119,8 +119,12 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* targetBox = new QWidget(this);
     auto* targetColumn = new QVBoxLayout(targetBox);
     targetColumn->setContentsMargins(0, 0, 0, 0);
-    targetColumn->addWidget(
-        new QLabel(tr("<b>Target</b>: left drag rotates, right drag or wheel zooms"), this));
+    auto* targetTitle =
+        new QLabel(tr("<b>Target</b>: left drag rotates, right drag or wheel zooms, middle drag "
+                      "pans"),
+                   this);
+    targetTitle->setWordWrap(true);  // a narrow window wraps it rather than growing
+    targetColumn->addWidget(targetTitle);
     targetColumn->addWidget(viewport_, 1);
     targetColumn->addLayout(views);
     targetColumn->addLayout(settings);

@@ -40,10 +40,8 @@ void RenderController::setCamera(const Camera& camera, bool interactive) {
 
 void RenderController::moveCamera(const Camera& before, const Camera& after, const QString& text,
                                   bool zoomStep) {
-    const bool same = before.azimuth == after.azimuth && before.elevation == after.elevation &&
-                      before.roll == after.roll && before.zoom == after.zoom &&
-                      before.projection == after.projection && before.viewAngle == after.viewAngle;
-    if (same) {  // a click without a drag: still back to full resolution, but no undo step
+    if (before ==
+        after) {  // a click without a drag: still back to full resolution, but no undo step
         setCamera(after, false);
         return;
     }

@@ -163,9 +163,7 @@ void SourceSlotWidget::refresh() {
     // A selection made in another view still counts (a multi-view edit) but would be drawn
     // over the wrong pixels here: it is named instead of drawn.
     const Camera& now = model_->camera();
-    const bool sameView = !slot.maskCamera || (slot.maskCamera->azimuth == now.azimuth &&
-                                               slot.maskCamera->elevation == now.elevation &&
-                                               slot.maskCamera->zoom == now.zoom);
+    const bool sameView = !slot.maskCamera || *slot.maskCamera == now;
     canvas_->setMask(sameView ? slot.mask : std::nullopt);
     if (!sameView) title_->setText(title_->text() + tr(" <i>(selection made in another view)</i>"));
     const QSignalBlocker b1(op_), b2(vote_);

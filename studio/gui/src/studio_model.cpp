@@ -89,7 +89,9 @@ void StudioModel::setCamera(const Camera& camera) {
 void StudioModel::showNamedView(NamedView view) {
     if (!volume_) return;
     const Volume& v = volume_->volume();
-    setCamera(viewCamera(v, view, camera_));
+    Camera c = viewCamera(v, view, camera_);
+    c.panX = c.panY = 0.0;  // a standard view is centred
+    setCamera(c);
     if (const std::string n = viewFrameNotice(v); !n.empty()) emit info(QString::fromStdString(n));
 }
 

@@ -34,7 +34,7 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent) {
     setMinimumSize(128, 128);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     placeholder_ = tr("Open a volume (File > Open Volume or drop a file here)");
-    setToolTip(tr("Left drag: rotate; right drag or wheel: zoom"));
+    setToolTip(tr("Left drag: rotate; right drag or wheel: zoom; middle or Shift+left drag: pan"));
 }
 
 void ViewportWidget::setImage(const QImage& image) {
@@ -68,8 +68,12 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     if (dragButton_ != Qt::NoButton) return;
-    if (event->button() != Qt::LeftButton && event->button() != Qt::RightButton) return;
+    if (event->button() != Qt::LeftButton && event->button() != Qt::RightButton &&
+        event->button() != Qt::MiddleButton)
+        return;
     dragButton_ = event->button();
+    panning_ = dragButton_ == Qt::MiddleButton ||
+               (dragButton_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
     dragStart_ = camera_;
     mode_ = orbitMode();
     last_ = event->position().toPoint();
@@ -81,7 +85,12 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
     const QPoint d = now - last_;
     last_ = now;
     if (d.isNull()) return;
-    if (dragButton_ == Qt::RightButton) {
+    if (panning_) {
+        // The volume follows the cursor: a pixel is 2 / (zoom * side) bounding radii.
+        const double perPixel = 2.0 / (camera_.zoom * std::max(1, imageRect().height()));
+        camera_.panX -= perPixel * d.x();
+        camera_.panY += perPixel * d.y();
+    } else if (dragButton_ == Qt::RightButton) {
         // Up the screen magnifies, as a wheel turned away from the user.
         camera_.zoom = std::clamp(camera_.zoom * std::pow(1.01, -d.y()), kMinZoom, kMaxZoom);
     } else {
@@ -120,7 +129,7 @@ void connectCameraMoves(ViewportWidget* viewport, StudioModel* model, RenderCont
                      [renders](const Camera& before, const Camera& after, bool zoomOnly) {
                          renders->moveCamera(before, after,
                                              zoomOnly ? ViewportWidget::tr("Zoom")
-                                                      : ViewportWidget::tr("Rotate view"),
+                                                      : ViewportWidget::tr("Move view"),
                                              zoomOnly);
                      });
     const auto syncAxis = [viewport, model] {

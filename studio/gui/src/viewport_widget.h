@@ -1,7 +1,8 @@
 #pragma once
 // Shows a rendered image (QPainter; no OpenGL) and turns mouse input into camera moves with the
 // 3D Slicer/ParaView conventions: left drag orbits (a turntable about the patient's superior
-// axis, or a trackball when chosen), right drag or the wheel zooms. While the user drags,
+// axis, or a trackball when chosen), right drag or the wheel zooms, middle or Shift+left drag
+// pans. While the user drags,
 // cameraEdited() has `interactive` true so the owner renders at a reduced resolution; the
 // release sends cameraMoved() once with the camera of before, so a drag is one undo step.
 #include <QImage>
@@ -58,6 +59,7 @@ class ViewportWidget : public QWidget {
     std::array<double, 3> up_{0, 0, 1};
     QPoint last_;
     Qt::MouseButton dragButton_ = Qt::NoButton;
+    bool panning_ = false;
     OrbitMode mode_ = OrbitMode::Turntable;
 };
 

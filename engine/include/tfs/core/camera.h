@@ -15,6 +15,12 @@ struct Camera {
     double zoom = 1.0;       ///< > 1 magnifies; 1 fits the volume's bounding sphere
     Projection projection = Projection::Orthographic;
     double viewAngle = 30.0;  ///< degrees, perspective only (VTK's default)
+    /// A pan: the view moves along its own right and up axes by these fractions of the volume's
+    /// bounding radius (the volume then sits off the image's centre; rotations still turn about
+    /// the volume's centre).
+    double panX = 0.0, panY = 0.0;
+
+    friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 /// The camera's frame in world space (mm), for a volume whose bounding sphere has the given
