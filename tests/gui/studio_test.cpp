@@ -161,6 +161,9 @@ void StudioTest::rectangleFuseChangesTheTargetAndUndoRevertsIt() {
         waitUntil([&] { return model->sources()[1].image && model->sources()[0].image; }, 60000));
     QVERIFY(rendersIdle(*window_));
     QCOMPARE(model->sources()[1].image->width, 96);
+    // The new slots change the viewport's size: it renders again once that has settled.
+    QTest::qWait(300);
+    QVERIFY(rendersIdle(*window_));
     const QImage targetBefore = window_->renders()->viewportImage();
     QVERIFY(!targetBefore.isNull());
     const std::string tfBefore = text(model->targetTf());
@@ -400,6 +403,8 @@ void StudioTest::tweensTwoKeyframes() {
     QTest::mouseClick(panel->generateButton(), Qt::LeftButton);
     QVERIFY(panel->runner()->running());
     QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    // The bar counts segments (with the time left while some remain).
+    QCOMPARE(panel->findChild<QProgressBar*>()->text(), QString("1 / 1 segments"));
     // Steps 0..N: the two keyframes and N - 1 = 3 in-betweens.
     QCOMPARE(int(timeline->frames().size()), 5);
     QVERIFY(timeline->frames().front().keyframe);

@@ -119,11 +119,11 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* targetBox = new QWidget(this);
     auto* targetColumn = new QVBoxLayout(targetBox);
     targetColumn->setContentsMargins(0, 0, 0, 0);
+    // One line whatever the width (a wrapped title would shrink the viewport and re-render it);
+    // the viewport's tooltip names the pan too.
     auto* targetTitle =
-        new QLabel(tr("<b>Target</b>: left drag rotates, right drag or wheel zooms, middle drag "
-                      "pans"),
-                   this);
-    targetTitle->setWordWrap(true);  // a narrow window wraps it rather than growing
+        new QLabel(tr("<b>Target</b>: left drag rotates, right drag or wheel zooms"), this);
+    targetTitle->setToolTip(viewport_->toolTip());
     targetColumn->addWidget(targetTitle);
     targetColumn->addWidget(viewport_, 1);
     targetColumn->addLayout(views);
@@ -133,6 +133,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     // The status changes every generation: a label that asked for its text's width would
     // re-lay out (and repaint) the whole window each time.
     status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    // Nor may its first line move the layout: the viewport would shrink and render again.
+    status_->setMinimumHeight(status_->fontMetrics().height());
     targetColumn->addWidget(status_);
 
     auto* split = new QSplitter(Qt::Horizontal, this);

@@ -236,6 +236,12 @@ void TimelinePanel::connectRunner() {
     connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);
+        // The time left from the segments so far (the library reports per segment only).
+        const double each = tweenClock_.elapsed() / 1000.0 / std::max(1, done);
+        progress_->setFormat(
+            done < total
+                ? tr("%v / %m segments, about %1 s left").arg(each * (total - done), 0, 'f', 0)
+                : tr("%v / %m segments"));
     });
     auto idle = [this] {
         generate_->setEnabled(true);
@@ -380,6 +386,8 @@ void TimelinePanel::generate() {
         options.tween.optimizer.population = studio_->editSettings().population;
         progress_->setRange(0, int(animation.segments.size()));
         progress_->setValue(0);
+        progress_->setFormat(tr("%v / %m segments"));
+        tweenClock_.start();
         if (runner_->start(studio_->volume(), std::move(animation), options)) {
             generate_->setEnabled(false);
             cancel_->setEnabled(true);
