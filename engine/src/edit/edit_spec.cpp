@@ -100,7 +100,7 @@ class SpecReader {
     /// `view` is set for a named view (its angles are resolved against the volume later).
     Camera camera(const json& j, const std::string& where, std::optional<NamedView>& view) const {
         allowOnly(j, where,
-                  {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle"});
+                  {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
         if (j.contains("view")) {
             if (!j["view"].is_string()) fail(where + ".view", "must be a view name");
             try {
@@ -118,6 +118,13 @@ class SpecReader {
         if (j.contains("perspective") && j["perspective"].get<bool>())
             c.projection = Projection::Perspective;
         if (!(c.zoom > 0)) fail(where, "'zoom' must be positive");
+        if (j.contains("pan")) {
+            const json& p = j["pan"];
+            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+                fail(where, "'pan' is [x, y] in bounding radii");
+            c.panX = p[0].get<double>();
+            c.panY = p[1].get<double>();
+        }
         return c;
     }
 

@@ -9,6 +9,8 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
@@ -145,8 +147,19 @@ void TimelinePanel::buildLayout() {
     right->addWidget(preview_, 1);
     right->addWidget(ruler_);
     right->addLayout(playRow);
+    // The controls scroll rather than hold the window taller than a laptop screen.
+    auto* controls = new QWidget(this);
+    controls->setLayout(left);
+    left->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(controls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(controls->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width());
     auto* middle = new QHBoxLayout;
-    middle->addLayout(left, 2);
+    middle->addWidget(scroll, 2);
     middle->addLayout(right, 3);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("<b>Keyframes</b>"), this));
@@ -223,6 +236,12 @@ void TimelinePanel::connectRunner() {
     connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);
+        // The time left from the segments so far (the library reports per segment only).
+        const double each = tweenClock_.elapsed() / 1000.0 / std::max(1, done);
+        progress_->setFormat(
+            done < total
+                ? tr("%v / %m segments, about %1 s left").arg(each * (total - done), 0, 'f', 0)
+                : tr("%v / %m segments"));
     });
     auto idle = [this] {
         generate_->setEnabled(true);
@@ -367,6 +386,8 @@ void TimelinePanel::generate() {
         options.tween.optimizer.population = studio_->editSettings().population;
         progress_->setRange(0, int(animation.segments.size()));
         progress_->setValue(0);
+        progress_->setFormat(tr("%v / %m segments"));
+        tweenClock_.start();
         if (runner_->start(studio_->volume(), std::move(animation), options)) {
             generate_->setEnabled(false);
             cancel_->setEnabled(true);
