@@ -3,6 +3,7 @@
 // comparison's chart plots what its text measures.
 #include <QLabel>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
 #include <QtCharts>
@@ -39,6 +40,7 @@ class TimelineTest : public QObject {
     void removingAKeyframeIsOneUndoStep();
     void durationsAreTheLibrarys();
     void comparisonPlotsWhatItsTextMeasures();
+    void similarityProgressMovesPerGeneration();
     void cleanupTestCase();
 
   private:
@@ -211,6 +213,39 @@ void TimelineTest::comparisonPlotsWhatItsTextMeasures() {
     QVERIFY(!panel->result());
     QVERIFY(panel->similarityChart()->chart()->series().isEmpty());
     QVERIFY(panel->summary()->text().isEmpty());
+}
+
+// Issue 12/15: the bar moved only between segments (0 % for the whole of a one-segment tween);
+// now it follows the generations of every in-between and says which, with the time left.
+void TimelineTest::similarityProgressMovesPerGeneration() {
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    while (!timeline->keyframes().empty()) timeline->removeKeyframe(0);
+    timeline->addKeyframe(tfs_[0], "skin");
+    timeline->addKeyframe(tfs_[1], "bone");
+    timeline->setSegment(0, {timeline::TweenMethod::Similarity, 3});
+    EditSettings& settings = window_->model()->editSettings();
+    const EditSettings before = settings;
+    settings.generations = 3;
+    settings.population = 8;
+    QStringList texts;
+    std::vector<int> values;
+    auto* bar = panel->findChild<QProgressBar*>();
+    QObject::connect(panel->runner(), &TweenRunner::workProgress, bar, [&] {
+        texts << bar->text();
+        values.push_back(bar->value());
+    });
+    panel->generate();
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 120000));
+    settings = before;
+    QVERIFY2(texts.size() >= 4, qPrintable(texts.join(" | ")));  // generations of 2 in-betweens
+    QVERIFY2(texts.front().contains("in-between 1/2, generation"), qPrintable(texts.front()));
+    QVERIFY2(texts.join(" | ").contains("in-between 2/2"), qPrintable(texts.join(" | ")));
+    QVERIFY2(texts.join(" | ").contains("s left"), qPrintable(texts.join(" | ")));
+    for (std::size_t i = 1; i < values.size(); ++i) QVERIFY(values[i] >= values[i - 1]);
+    QVERIFY(values.front() < 500);  // within the first of two in-betweens
+    QCOMPARE(bar->text(), QString("1 / 1 segments"));
+    QCOMPARE(int(timeline->frames().size()), 4);
 }
 
 void TimelineTest::cleanupTestCase() { window_.reset(); }

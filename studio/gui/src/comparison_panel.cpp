@@ -143,7 +143,8 @@ bool ComparisonPanel::compare() {
         return false;
     }
     timeline::SequenceOptions options;
-    options.tween.optimizer.maxGenerations = studio_->editSettings().generations;
+    options.tween.optimizer.maxGenerations =
+        std::min(studio_->editSettings().generations, options.tween.optimizer.maxGenerations);
     options.tween.optimizer.population = studio_->editSettings().population;
     running_ = true;
     run_->setEnabled(false);

@@ -102,7 +102,6 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
         renders_->moveCamera(before, model_->camera(), tr("Reset view"));
     });
     views->addWidget(reset);
-    views->addWidget((new ViewAnnotations(viewport_, model_))->makeToggle(this));
     auto* orbit = new QComboBox(this);
     orbit->setObjectName("orbit-mode");
     orbit->addItems({tr("Turntable"), tr("Trackball")});
@@ -113,6 +112,10 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     connect(orbit, &QComboBox::currentIndexChanged, this,
             [](int i) { setOrbitMode(i == 1 ? OrbitMode::Trackball : OrbitMode::Turntable); });
     settings->insertRow(0, tr("Rotation"), orbit);
+    // In the form, not the row of view buttons: that row sets the tab's least width (640 px).
+    QCheckBox* letters = (new ViewAnnotations(viewport_, model_))->makeToggle(this);
+    letters->setText(tr("Letters and scale bar"));
+    settings->insertRow(1, tr("Overlay"), letters);
 
     views->addStretch(1);
     auto* buttons = new QHBoxLayout;

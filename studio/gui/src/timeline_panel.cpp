@@ -234,14 +234,27 @@ void TimelinePanel::connectRunner() {
     connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
     connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
     connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
-        progress_->setRange(0, total);
-        progress_->setValue(done);
-        // The time left from the segments so far (the library reports per segment only).
-        const double each = tweenClock_.elapsed() / 1000.0 / std::max(1, done);
-        progress_->setFormat(
-            done < total
-                ? tr("%v / %m segments, about %1 s left").arg(each * (total - done), 0, 'f', 0)
-                : tr("%v / %m segments"));
+        if (done < total) return;  // within the run workProgress tells more
+        progress_->setRange(0, 1000);
+        progress_->setValue(1000);
+        progress_->setFormat(tr("%1 / %2 segments").arg(done).arg(total));
+    });
+    connect(runner_, &TweenRunner::workProgress, this, [this](const timeline::TweenProgress& p) {
+        progress_->setRange(0, 1000);
+        progress_->setValue(static_cast<int>(std::lround(1000 * p.fraction)));
+        const QString left = p.eta < 0 ? tr("time left after the first in-between")
+                                       : tr("about %1 s left").arg(p.eta, 0, 'f', 0);
+        progress_->setFormat(p.solved == p.toSolve
+                                 ? tr("%1 in-betweens solved").arg(p.toSolve)
+                                 : tr("segment %1/%2, in-between %3/%4, generation "
+                                      "%5/%6, %7")
+                                       .arg(p.segment + 1)
+                                       .arg(p.segments)
+                                       .arg(p.inBetween)
+                                       .arg(p.inBetweens)
+                                       .arg(p.generation)
+                                       .arg(p.maxGenerations)
+                                       .arg(left));
     });
     auto idle = [this] {
         generate_->setEnabled(true);
@@ -382,12 +395,15 @@ void TimelinePanel::generate() {
         if (!studio_->volume()) throw InputError("no volume is open");
         timeline::Animation animation = timeline_->toAnimation(*studio_);
         timeline::SequenceOptions options;
-        options.tween.optimizer.maxGenerations = studio_->editSettings().generations;
+        // The edit's generation limit, within the tween's own cap (an in-between starts from
+        // the frame before it and needs fewer: TweenOptions::optimizer).
+        options.tween.optimizer.maxGenerations =
+            std::min(studio_->editSettings().generations, options.tween.optimizer.maxGenerations);
         options.tween.optimizer.population = studio_->editSettings().population;
-        progress_->setRange(0, int(animation.segments.size()));
+        progress_->setRange(0, 1000);
         progress_->setValue(0);
-        progress_->setFormat(tr("%v / %m segments"));
-        tweenClock_.start();
+        progress_->setFormat(
+            tr("linear and ot segments take no time; similarity ones report here"));
         if (runner_->start(studio_->volume(), std::move(animation), options)) {
             generate_->setEnabled(false);
             cancel_->setEnabled(true);

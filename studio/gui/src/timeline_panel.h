@@ -1,7 +1,6 @@
 #pragma once
 // The timeline editor: keyframe thumbnails, per-segment method and frame count, tween
 // generation with progress and cancel, and a preview to scrub or play at the display durations.
-#include <QElapsedTimer>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -105,7 +104,6 @@ class TimelinePanel : public QWidget {
     double holdAtPress_ = 0;
     int retimeKey_ = -1;  ///< the keyframe being retimed on the ruler, or -1
     bool merging_ = false;
-    QElapsedTimer tweenClock_;  ///< since Generate: the ETA of the tweens
 };
 
 }  // namespace tfs::gui

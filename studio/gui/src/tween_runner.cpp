@@ -4,6 +4,7 @@
 #include <QtConcurrent>
 
 #include "event_wait.h"
+#include "tfs/core/error.h"
 #include "worker_priority.h"
 
 namespace tfs::gui {
@@ -35,24 +36,32 @@ bool TweenRunner::start(std::shared_ptr<const PreparedVolume> volume, timeline::
         auto frames = std::make_shared<std::vector<timeline::Frame>>();
         QString error;
         const int segments = int(animation.segments.size());
+        // The studio shows every keyframe's frames: LOD merges and the time warp are export
+        // steps.
+        timeline::Animation whole = animation;
+        whole.lod.clear();
+        whole.fisheye.reset();
+        timeline::SequenceOptions run = options;
+        run.tween.keepGoing = [flag] { return !flag->load(); };
+        auto segmentsDone = std::make_shared<int>(0);
+        run.tween.onProgress = [self, segmentsDone, segments](const timeline::TweenProgress& p) {
+            const int done = p.solved == p.toSolve ? segments : p.segment;
+            const bool stepped = done != *segmentsDone;
+            *segmentsDone = done;
+            QMetaObject::invokeMethod(self, [self, p, stepped, done, segments] {
+                if (!self) return;
+                emit self->workProgress(p);
+                if (stepped) emit self->progress(done, segments);
+            });
+        };
         try {
-            for (int s = 0; s < segments && !flag->load(); ++s) {
-                // A two-keyframe animation per segment: the library's own sequence assembly,
-                // with a progress step between segments.
-                timeline::Animation part = animation;
-                part.keyframes = {animation.keyframes[s], animation.keyframes[s + 1]};
-                part.segments = {animation.segments[s]};
-                part.lod.clear();
-                part.fisheye.reset();
-                timeline::Sequence seq = timeline::tweenAnimation(*volume, part, options);
-                for (std::size_t f = s == 0 ? 0 : 1; f < seq.frames.size(); ++f) {
-                    seq.frames[f].segment = s;
-                    frames->push_back(std::move(seq.frames[f]));
-                }
-                QMetaObject::invokeMethod(self, [self, s, segments] {
-                    if (self) emit self->progress(s + 1, segments);
-                });
-            }
+            timeline::Sequence seq = timeline::tweenAnimation(*volume, whole, run);
+            *frames = std::move(seq.frames);
+            QMetaObject::invokeMethod(self, [self, segments] {
+                if (self) emit self->progress(segments, segments);
+            });
+        } catch (const Cancelled&) {
+            // reported as cancelled below
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }

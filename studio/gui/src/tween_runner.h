@@ -1,6 +1,6 @@
 #pragma once
-// Tweens an animation on a worker thread, one segment at a time, so progress can be shown per
-// segment and Cancel takes effect between segments.
+// Tweens an animation on a worker thread. Progress comes per generation of every similarity
+// in-between (the library's TweenOptions::onProgress), and Cancel takes effect between them.
 #include <QObject>
 #include <atomic>
 #include <memory>
@@ -23,6 +23,8 @@ class TweenRunner : public QObject {
 
   signals:
     void progress(int segmentsDone, int segments);
+    /// Where the run is: in-between, generation, share done and the time left.
+    void workProgress(const tfs::timeline::TweenProgress& progress);
     void finished(std::shared_ptr<const std::vector<tfs::timeline::Frame>> frames);
     void cancelled();
     void failed(const QString& message);
