@@ -2,6 +2,7 @@
 // of the library gives the encoder its stated width and height, a custom size follows an opened
 // project, and a still of the current view comes out at the chosen size, framed like the square
 // view (padded at the sides, not stretched).
+#include <QCheckBox>
 #include <QComboBox>
 #include <QImage>
 #include <QSpinBox>
@@ -41,6 +42,7 @@ class ExportTest : public QObject {
     void eachNamedSizeReachesTheEncoder();
     void customSizeFollowsAnOpenedProject();
     void stillIsFramedLikeTheSquareView();
+    void overlaysReachTheExport();
     void cleanupTestCase();
 
   private:
@@ -121,6 +123,21 @@ void ExportTest::stillIsFramedLikeTheSquareView() {
     QVERIFY(std::abs(w.width() - s.width()) <= 2);
     QVERIFY(std::abs(w.center().x() - (s.center().x() + 280)) <= 2);
     QVERIFY(w.left() > 100 && w.right() < 1180);
+}
+
+// Issue 13: the orientation letters and the scale bar of `export` are in the dialog too.
+void ExportTest::overlaysReachTheExport() {
+    auto* letters = dialog_->findChild<QCheckBox*>("export-letters");
+    auto* bar = dialog_->findChild<QCheckBox*>("export-scale-bar");
+    QVERIFY(letters && bar);
+    QVERIFY(!dialog_->exportSettings().overlay.annotations.any());  // off by default
+    letters->setChecked(true);
+    QVERIFY(dialog_->exportSettings().overlay.annotations.orientationMarker);
+    QVERIFY(!dialog_->exportSettings().overlay.annotations.scaleBar);
+    bar->setChecked(true);
+    QVERIFY(dialog_->exportSettings().overlay.annotations.scaleBar);
+    letters->setChecked(false);
+    bar->setChecked(false);
 }
 
 void ExportTest::cleanupTestCase() { window_.reset(); }

@@ -161,7 +161,18 @@ void TimelineTest::comparisonPlotsWhatItsTextMeasures() {
     ComparisonPanel* panel = window_->comparisonPanel();
     window_->tabs()->setCurrentWidget(panel);
     QVERIFY(panel->compare());
-    QVERIFY(waitUntil([&] { return !panel->running(); }, 120000));
+    // The bar follows the similarity tween's in-betweens (it was a busy bar throughout).
+    auto* bar = panel->findChild<QProgressBar*>();
+    QStringList texts;
+    QVERIFY(waitUntil(
+        [&] {
+            if (bar->maximum() > 0 && (texts.isEmpty() || texts.back() != bar->text()))
+                texts << bar->text();
+            return !panel->running();
+        },
+        120000));
+    QVERIFY2(texts.join(" | ").contains("similarity: in-between 1/2"),
+             qPrintable(texts.join(" | ")));
     QVERIFY(panel->result());
     const auto& runs = panel->result()->runs;
     QCOMPARE(runs.size(), kComparedMethods.size());

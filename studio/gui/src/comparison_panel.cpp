@@ -148,9 +148,22 @@ bool ComparisonPanel::compare() {
     options.tween.optimizer.population = studio_->editSettings().population;
     running_ = true;
     run_->setEnabled(false);
-    busy_->setRange(0, 0);  // indeterminate: the tweener reports no progress of its own
+    busy_->setRange(0, 0);  // indeterminate until the similarity tween reports (linear, ot: ms)
     QPointer<ComparisonPanel> self(this);
     const quint64 generation = generation_;
+    options.tween.onProgress = [self](const timeline::TweenProgress& p) {
+        QMetaObject::invokeMethod(self, [self, p] {
+            if (!self || !self->running_) return;
+            self->busy_->setRange(0, 1000);
+            self->busy_->setValue(static_cast<int>(std::lround(1000 * p.fraction)));
+            self->busy_->setFormat(
+                p.eta < 0 ? tr("similarity: in-between %1/%2").arg(p.solved + 1).arg(p.toSolve)
+                          : tr("similarity: in-between %1/%2, about %3 s left")
+                                .arg(std::min(p.solved + 1, p.toSolve))
+                                .arg(p.toSolve)
+                                .arg(p.eta, 0, 'f', 0));
+        });
+    };
     (void)QtConcurrent::run(
         [self, volume = studio_->volume(), animation, options, generation]() mutable {
             lowerThreadPriority();
@@ -174,6 +187,7 @@ bool ComparisonPanel::compare() {
                 self->run_->setEnabled(true);
                 self->busy_->setRange(0, 1);
                 self->busy_->setValue(1);
+                self->busy_->setFormat(QStringLiteral("%p%"));
                 if (generation != self->generation_) return;  // made for the project before
                 if (!error.isEmpty()) {
                     emit self->studio_->error(error);

@@ -42,6 +42,8 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
       crf_(new QSpinBox(this)),
       captions_(new QCheckBox(tr("Keyframe captions"), this)),
       bar_(new QCheckBox(tr("Progress bar"), this)),
+      letters_(new QCheckBox(tr("Orientation letters (A/P/L/R/S/I)"), this)),
+      scaleBar_(new QCheckBox(tr("Scale bar in mm (orthographic views)"), this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(this)),
       export_(new QPushButton(tr("Export"), this)),
@@ -87,6 +89,10 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
     form->addRow(tr("Quality"), crf_);
     form->addRow(captions_);
     form->addRow(bar_);
+    letters_->setObjectName("export-letters");
+    scaleBar_->setObjectName("export-scale-bar");
+    form->addRow(letters_);
+    form->addRow(scaleBar_);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(still_);
     buttons->addStretch(1);
@@ -146,6 +152,10 @@ video::ExportSettings ExportDialog::exportSettings() const {
     settings.encoder.crf = crf_->value();
     settings.overlay.captions = captions_->isChecked();
     settings.overlay.progressBar = bar_->isChecked();
+    // Drawn per frame from its camera and the volume's patient frame, as `export
+    // --orientation-marker --scale-bar` does.
+    settings.overlay.annotations.orientationMarker = letters_->isChecked();
+    settings.overlay.annotations.scaleBar = scaleBar_->isChecked();
     return settings;
 }
 

@@ -81,6 +81,8 @@ class ExportDialog : public QDialog {
     QSpinBox* crf_;
     QCheckBox* captions_;
     QCheckBox* bar_;
+    QCheckBox* letters_;
+    QCheckBox* scaleBar_;
     QProgressBar* progress_;
     QLabel* status_;
     QPushButton* export_;
