@@ -13,6 +13,7 @@
 #include "file_folders.h"
 #include "histogram_2d.h"
 #include "history_labels.h"
+#include "preset_chooser.h"
 #include "qt_image.h"
 #include "render_controller.h"
 #include "studio_model.h"
@@ -53,6 +54,11 @@ TfPanel::TfPanel(StudioModel* model, RenderController* renders, QWidget* parent)
     left->addWidget(pages_, 1);
     left->addWidget(points_);
     left->addWidget(note_);
+    auto* presets = new QHBoxLayout;
+    presets->addWidget(new QLabel(tr("Preset"), this));
+    presets->addWidget(new PresetChooser(model_, this));
+    presets->addStretch(1);
+    left->addLayout(presets);
     left->addLayout(buttons);
     auto* layout = new QHBoxLayout(this);
     layout->addLayout(left, 3);
