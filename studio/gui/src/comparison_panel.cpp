@@ -151,7 +151,11 @@ bool ComparisonPanel::compare() {
     busy_->setRange(0, 0);  // indeterminate until the similarity tween reports (linear, ot: ms)
     QPointer<ComparisonPanel> self(this);
     const quint64 generation = generation_;
-    options.tween.onProgress = [self](const timeline::TweenProgress& p) {
+    // At most one report per 100 ms reaches the GUI (tiny searches make hundreds a second).
+    auto lastPosted = std::make_shared<double>(-1.0);
+    options.tween.onProgress = [self, lastPosted](const timeline::TweenProgress& p) {
+        if (p.solved < p.toSolve && p.elapsed - *lastPosted < 0.1) return;
+        *lastPosted = p.elapsed;
         QMetaObject::invokeMethod(self, [self, p] {
             if (!self || !self->running_) return;
             self->busy_->setRange(0, 1000);

@@ -43,11 +43,20 @@ bool TweenRunner::start(std::shared_ptr<const PreparedVolume> volume, timeline::
         whole.fisheye.reset();
         timeline::SequenceOptions run = options;
         run.tween.keepGoing = [flag] { return !flag->load(); };
-        auto segmentsDone = std::make_shared<int>(0);
-        run.tween.onProgress = [self, segmentsDone, segments](const timeline::TweenProgress& p) {
+        // Small searches report hundreds of generations a second: the GUI hears of one every
+        // 100 ms at most (and of every solved in-between), so the events never pile up.
+        struct Posted {
+            int segmentsDone = 0, solved = -1;
+            double at = -1;
+        };
+        auto posted = std::make_shared<Posted>();
+        run.tween.onProgress = [self, posted, segments](const timeline::TweenProgress& p) {
             const int done = p.solved == p.toSolve ? segments : p.segment;
-            const bool stepped = done != *segmentsDone;
-            *segmentsDone = done;
+            const bool stepped = done != posted->segmentsDone;
+            if (!stepped && p.solved == posted->solved && p.elapsed - posted->at < 0.1) return;
+            posted->segmentsDone = done;
+            posted->solved = p.solved;
+            posted->at = p.elapsed;
             QMetaObject::invokeMethod(self, [self, p, stepped, done, segments] {
                 if (!self) return;
                 emit self->workProgress(p);
