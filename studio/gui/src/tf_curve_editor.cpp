@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tfs/export/plot.h"
+
 namespace tfs::gui {
 namespace {
 
@@ -92,20 +94,10 @@ void TfCurveEditor::setPoint(int index, double value, double alpha) {
 }
 
 std::vector<double> TfCurveEditor::valueTicks() const {
-    // Steps of 1, 2 or 5 times a power of ten, as many as fit kMinTickSpacing apart.
+    // The plots' round steps (1, 2 or 5 times a power of ten), as many as fit kMinTickSpacing
+    // apart.
     const double width = std::max(1.0, curveArea().width());
-    const double raw = (hi_ - lo_) * kMinTickSpacing / width;
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = power;
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * power >= raw) {
-            step = m * power;
-            break;
-        }
-    std::vector<double> ticks;
-    for (double t = std::ceil(lo_ / step) * step; t <= hi_ + 1e-9 * step; t += step)
-        ticks.push_back(std::abs(t) < 1e-9 * step ? 0.0 : t);
-    return ticks;
+    return video::niceTicks(lo_, hi_, std::max(1, static_cast<int>(width / kMinTickSpacing)));
 }
 
 QString TfCurveEditor::tickLabel(double value) {
