@@ -99,8 +99,9 @@ class SpecReader {
 
     /// `view` is set for a named view (its angles are resolved against the volume later).
     Camera camera(const json& j, const std::string& where, std::optional<NamedView>& view) const {
-        allowOnly(j, where,
-                  {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
+        allowOnly(
+            j, where,
+            {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
         if (j.contains("view")) {
             if (!j["view"].is_string()) fail(where + ".view", "must be a view name");
             try {
