@@ -3,7 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <memory>
+#include <limits>
 #include <sstream>
 
 #include "cli_common.h"
@@ -34,31 +34,24 @@ void watchTween(timeline::TweenOptions& options, bool quiet) {
     if (quiet) return;
     // On a terminal one line updates in place (at most 5 times a second); in a log, a line per
     // solved in-between.
-    struct Shown {
-        int solved = -1;
-        double at = -1;
-    };
-    auto shown = std::make_shared<Shown>();
     const bool tty = isatty(fileno(stderr));
-    options.onProgress = [tty, shown](const timeline::TweenProgress& p) {
+    auto print = [tty](const timeline::TweenProgress& p) {
         char eta[48] = "ETA after the first in-between";
         if (p.eta >= 0) std::snprintf(eta, sizeof eta, "ETA %.0f s", p.eta);
-        const bool solvedOne = p.solved != shown->solved;
         if (tty) {
-            if (!solvedOne && p.elapsed - shown->at < 0.2) return;
             std::fprintf(stderr,
                          "\rtween: segment %d/%d, in-between %d/%d, generation %d/%d, %3.0f %%, "
                          "%.0f s, %s   ",
                          p.segment + 1, p.segments, p.inBetween, p.inBetweens, p.generation,
                          p.maxGenerations, 100 * p.fraction, p.elapsed, eta);
             if (p.solved == p.toSolve) std::fprintf(stderr, "\n");
-        } else if (solvedOne && p.solved > 0) {
+        } else if (p.solved > 0) {
             std::fprintf(stderr, "tween: %d/%d in-betweens solved, %.0f %%, %.0f s, %s\n", p.solved,
                          p.toSolve, 100 * p.fraction, p.elapsed, eta);
         }
-        shown->solved = p.solved;
-        shown->at = p.elapsed;
     };
+    options.onProgress =
+        timeline::throttled(print, tty ? 0.2 : std::numeric_limits<double>::infinity());
 }
 
 void addMethodFlag(CLI::App& sub, RunChoices& c) {

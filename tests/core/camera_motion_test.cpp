@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "tfs/core/vec3.h"
 #include "tfs/core/views.h"
 
 namespace tfs {
@@ -14,7 +15,6 @@ namespace {
 
 using Vec = std::array<double, 3>;
 
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec eyeOf(const Camera& c) {
     const auto d = makeFrame(c, {0, 0, 0}, 1.0).direction;
     return {-d[0], -d[1], -d[2]};

@@ -10,6 +10,7 @@
 
 #include "edit_workspace.h"
 #include "gui_test_support.h"
+#include "tfs/core/vec3.h"
 #include "tfs/core/views.h"
 #include "viewport_widget.h"
 
@@ -20,10 +21,6 @@ using namespace tfs::gui::testing;
 namespace {
 
 bool sameCamera(const Camera& a, const Camera& b) { return a == b; }
-
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "phantoms.h"
 #include "test_tfs.h"
 #include "tfs/core/error.h"
+#include "tfs/core/vec3.h"
 #include "tfs/timeline/durations.h"
 #include "tfs/timeline/interpolate.h"
 #include "tfs/timeline/project.h"
@@ -18,8 +19,6 @@ namespace tfs::timeline {
 namespace {
 
 using Vec = std::array<double, 3>;
-
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // The two frames look the same way with the same up vector.
 void expectSameView(const Camera& a, const Camera& b) {

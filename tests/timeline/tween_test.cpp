@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "phantoms.h"
 #include "test_paths.h"
 #include "test_tfs.h"
@@ -125,6 +127,31 @@ TEST_F(TweenTest, ProgressAdvancesPerGenerationAndInBetweenAcrossSegments) {
     EXPECT_EQ(seen.back().solved, 3);
     EXPECT_DOUBLE_EQ(seen.back().fraction, 1.0);
     EXPECT_DOUBLE_EQ(seen.back().eta, 0.0);
+}
+
+// A display's throttle: every change of the solved count passes, other reports only `seconds`
+// apart on the run's clock.
+TEST(TweenProgressThrottle, PassesSolvedInBetweensAndAtMostOneReportPerInterval) {
+    std::vector<TweenProgress> passed;
+    const auto report = throttled([&](const TweenProgress& p) { passed.push_back(p); }, 0.1);
+    auto at = [](double elapsed, int solved) {
+        TweenProgress p;
+        p.elapsed = elapsed;
+        p.solved = solved;
+        return p;
+    };
+    for (const TweenProgress& p : {at(0.00, 0), at(0.05, 0), at(0.09, 0), at(0.11, 0), at(0.12, 1),
+                                   at(0.13, 1), at(0.30, 1), at(0.31, 2)})
+        report(p);
+    std::vector<double> times;
+    for (const TweenProgress& p : passed) times.push_back(p.elapsed);
+    EXPECT_EQ(times, (std::vector<double>{0.00, 0.11, 0.12, 0.30, 0.31}));
+    passed.clear();
+    const auto solvedOnly = throttled([&](const TweenProgress& p) { passed.push_back(p); },
+                                      std::numeric_limits<double>::infinity());
+    for (const TweenProgress& p : {at(0.0, 0), at(5.0, 0), at(6.0, 1), at(9.0, 1)}) solvedOnly(p);
+    ASSERT_EQ(passed.size(), 2u);
+    EXPECT_EQ(passed[1].solved, 1);
 }
 
 TEST_F(TweenTest, SequenceMetricsOfALinearTween) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -47,6 +49,20 @@ TweenProgress restate(TweenProgress p, int segment, int segments, int solvedBefo
 }
 
 }  // namespace
+
+TweenProgressCallback throttled(TweenProgressCallback report, double seconds) {
+    struct Passed {
+        int solved = -1;
+        double at = -std::numeric_limits<double>::infinity();
+    };
+    return [report = std::move(report), seconds,
+            passed = std::make_shared<Passed>()](const TweenProgress& p) {
+        if (p.solved == passed->solved && p.elapsed - passed->at < seconds) return;
+        passed->solved = p.solved;
+        passed->at = p.elapsed;
+        report(p);
+    };
+}
 
 RenderSettings renderSettings(const Animation& animation) {
     RenderSettings s;

@@ -4,32 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "tfs/core/vec3.h"
 #include "tfs/core/views.h"
 
 namespace tfs {
 namespace {
 
-using Vec = std::array<double, 3>;
+using Vec = Vec3;
 constexpr double kDegrees = 180.0 / std::numbers::pi;
-
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec normalised(Vec v) {
-    const double n = std::sqrt(dot(v, v));
-    if (n > 0)
-        for (double& c : v) c /= n;
-    return v;
-}
-Vec rotate(const Vec& v, const Vec& axis, double degrees) {  // Rodrigues' formula
-    const double a = degrees / kDegrees, c = std::cos(a), s = std::sin(a);
-    const Vec x = cross(axis, v);
-    const double d = dot(axis, v);
-    return {v[0] * c + x[0] * s + axis[0] * d * (1 - c),
-            v[1] * c + x[1] * s + axis[1] * d * (1 - c),
-            v[2] * c + x[2] * s + axis[2] * d * (1 - c)};
-}
 
 }  // namespace
 

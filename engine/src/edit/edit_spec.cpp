@@ -99,8 +99,9 @@ class SpecReader {
 
     /// `view` is set for a named view (its angles are resolved against the volume later).
     Camera camera(const json& j, const std::string& where, std::optional<NamedView>& view) const {
-        allowOnly(j, where,
-                  {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
+        allowOnly(
+            j, where,
+            {"view", "azimuth", "elevation", "roll", "zoom", "perspective", "view_angle", "pan"});
         if (j.contains("view")) {
             if (!j["view"].is_string()) fail(where + ".view", "must be a view name");
             try {
@@ -321,10 +322,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
             r.referenced("", "metric", [&] { return parseEnergy(req.metric); });
         }
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
-        r.referenced("", "threshold", [&] {
-            validateOptions(req.metricOptions);
-            return 0;
-        });
+        r.referenced("", "threshold", [&] { validateOptions(req.metricOptions); });
         req.linearSteps = r.integer(j, "linear_steps", "", 0, 0, 101);
         if (req.linearSteps == 1) r.fail("", "'linear_steps' must be 0 (automatic) or 2 to 101");
         if (j.contains("background")) {

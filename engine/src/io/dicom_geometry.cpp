@@ -69,10 +69,7 @@ double correctShear(SliceStack& stack, const Vec& normal, const std::vector<doub
 
 Volume stackToVolume(SliceStack stack, const std::string& file) {
     Volume v;
-    const Vec normal =
-        normalised({stack.row[1] * stack.column[2] - stack.row[2] * stack.column[1],
-                    stack.row[2] * stack.column[0] - stack.row[0] * stack.column[2],
-                    stack.row[0] * stack.column[1] - stack.row[1] * stack.column[0]});
+    const Vec normal = normalised(cross(stack.row, stack.column));
     auto& slices = stack.slices;
     std::stable_sort(slices.begin(), slices.end(), [&](const auto& a, const auto& b) {
         return dot(a.position, normal) < dot(b.position, normal);

@@ -14,8 +14,7 @@ using Vec = std::array<double, 3>;
 // The renderer's frame for this volume (prepared_volume.cpp: centre of the box, radius of its
 // bounding sphere); only directions and the view height matter here.
 CameraFrame frameFor(const Volume& volume, const Camera& camera) {
-    const auto e = volume.extent();
-    const double radius = 0.5 * std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    const double radius = volume.boundingRadius();
     return makeFrame(camera, {0, 0, 0}, radius > 0 ? radius : 0.5);
 }
 

@@ -124,7 +124,7 @@ PreparedVolume::PreparedVolume(Volume input) : impl_(std::make_unique<Impl>()) {
     const auto e = volume.extent();
     impl_->centre = {volume.origin[0] + e[0] / 2, volume.origin[1] + e[1] / 2,
                      volume.origin[2] + e[2] / 2};
-    impl_->radius = 0.5 * std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    impl_->radius = volume.boundingRadius();
 }
 
 PreparedVolume::~PreparedVolume() = default;

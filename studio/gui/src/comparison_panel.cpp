@@ -142,32 +142,28 @@ bool ComparisonPanel::compare() {
         emit studio_->error(QString::fromStdString(e.what()));
         return false;
     }
-    timeline::SequenceOptions options;
-    options.tween.optimizer.maxGenerations =
-        std::min(studio_->editSettings().generations, options.tween.optimizer.maxGenerations);
-    options.tween.optimizer.population = studio_->editSettings().population;
+    timeline::SequenceOptions options = TimelineModel::tweenOptions(*studio_);
     running_ = true;
     run_->setEnabled(false);
     busy_->setRange(0, 0);  // indeterminate until the similarity tween reports (linear, ot: ms)
     QPointer<ComparisonPanel> self(this);
     const quint64 generation = generation_;
     // At most one report per 100 ms reaches the GUI (tiny searches make hundreds a second).
-    auto lastPosted = std::make_shared<double>(-1.0);
-    options.tween.onProgress = [self, lastPosted](const timeline::TweenProgress& p) {
-        if (p.solved < p.toSolve && p.elapsed - *lastPosted < 0.1) return;
-        *lastPosted = p.elapsed;
-        QMetaObject::invokeMethod(self, [self, p] {
-            if (!self || !self->running_) return;
-            self->busy_->setRange(0, 1000);
-            self->busy_->setValue(static_cast<int>(std::lround(1000 * p.fraction)));
-            self->busy_->setFormat(
-                p.eta < 0 ? tr("similarity: in-between %1/%2").arg(p.solved + 1).arg(p.toSolve)
-                          : tr("similarity: in-between %1/%2, about %3 s left")
-                                .arg(std::min(p.solved + 1, p.toSolve))
-                                .arg(p.toSolve)
-                                .arg(p.eta, 0, 'f', 0));
-        });
-    };
+    options.tween.onProgress = timeline::throttled(
+        [self](const timeline::TweenProgress& p) {
+            QMetaObject::invokeMethod(self, [self, p] {
+                if (!self || !self->running_) return;
+                self->busy_->setRange(0, 1000);
+                self->busy_->setValue(static_cast<int>(std::lround(1000 * p.fraction)));
+                self->busy_->setFormat(
+                    p.eta < 0 ? tr("similarity: in-between %1/%2").arg(p.solved + 1).arg(p.toSolve)
+                              : tr("similarity: in-between %1/%2, about %3 s left")
+                                    .arg(std::min(p.solved + 1, p.toSolve))
+                                    .arg(p.toSolve)
+                                    .arg(p.eta, 0, 'f', 0));
+            });
+        },
+        0.1);
     (void)QtConcurrent::run(
         [self, volume = studio_->volume(), animation, options, generation]() mutable {
             lowerThreadPriority();

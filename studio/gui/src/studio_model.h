@@ -97,6 +97,7 @@ class StudioModel : public QObject {
     void clearThumbnails();
 
     EditSettings& editSettings() { return settings_; }
+    [[nodiscard]] const EditSettings& editSettings() const { return settings_; }
     /// Changes the edit size: the source images are re-rendered and their selections scaled to
     /// the new size.
     void setEditSize(int size);

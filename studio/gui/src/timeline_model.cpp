@@ -119,6 +119,15 @@ void TimelineModel::setFisheye(int focus, double distortion) {
     emit durationsChanged();
 }
 
+timeline::SequenceOptions TimelineModel::tweenOptions(const StudioModel& studio) {
+    timeline::SequenceOptions options;
+    const EditSettings& edit = studio.editSettings();
+    options.tween.optimizer.maxGenerations =
+        std::min(edit.generations, options.tween.optimizer.maxGenerations);
+    options.tween.optimizer.population = edit.population;
+    return options;
+}
+
 timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const {
     timeline::Animation a;
     a.volume = studio.volumePath().toStdString();

@@ -56,6 +56,10 @@ class TimelineModel : public QObject {
     /// The animation of these keyframes seen through the studio's volume and camera.
     /// Throws InputError (through timeline::validate) when it is not a valid animation.
     [[nodiscard]] timeline::Animation toAnimation(const StudioModel& studio) const;
+    /// The options the timeline's and the comparison's tweens run with: the studio's edit
+    /// population, and its generation limit within the tween's own cap (an in-between starts
+    /// from the frame before it and needs fewer: TweenOptions::optimizer).
+    [[nodiscard]] static timeline::SequenceOptions tweenOptions(const StudioModel& studio);
     /// Takes a loaded project's keyframes, segments, LOD merges, size, rate and fisheye
     /// (thumbnails are re-made, tweens dropped).
     void setFromAnimation(const timeline::Animation& animation);

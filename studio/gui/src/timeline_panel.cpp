@@ -233,11 +233,10 @@ void TimelinePanel::connectRuler() {
 void TimelinePanel::connectRunner() {
     connect(generate_, &QPushButton::clicked, this, &TimelinePanel::generate);
     connect(cancel_, &QPushButton::clicked, runner_, &TweenRunner::cancel);
-    connect(runner_, &TweenRunner::progress, this, [this](int done, int total) {
-        if (done < total) return;  // within the run workProgress tells more
+    connect(runner_, &TweenRunner::segmentsDone, this, [this](int segments) {
         progress_->setRange(0, 1000);
         progress_->setValue(1000);
-        progress_->setFormat(tr("%1 / %2 segments").arg(done).arg(total));
+        progress_->setFormat(tr("%1 / %1 segments").arg(segments));
     });
     connect(runner_, &TweenRunner::workProgress, this, [this](const timeline::TweenProgress& p) {
         progress_->setRange(0, 1000);
@@ -394,12 +393,7 @@ void TimelinePanel::generate() {
     try {
         if (!studio_->volume()) throw InputError("no volume is open");
         timeline::Animation animation = timeline_->toAnimation(*studio_);
-        timeline::SequenceOptions options;
-        // The edit's generation limit, within the tween's own cap (an in-between starts from
-        // the frame before it and needs fewer: TweenOptions::optimizer).
-        options.tween.optimizer.maxGenerations =
-            std::min(studio_->editSettings().generations, options.tween.optimizer.maxGenerations);
-        options.tween.optimizer.population = studio_->editSettings().population;
+        const timeline::SequenceOptions options = TimelineModel::tweenOptions(*studio_);
         progress_->setRange(0, 1000);
         progress_->setValue(0);
         progress_->setFormat(

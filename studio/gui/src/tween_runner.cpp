@@ -45,29 +45,18 @@ bool TweenRunner::start(std::shared_ptr<const PreparedVolume> volume, timeline::
         run.tween.keepGoing = [flag] { return !flag->load(); };
         // Small searches report hundreds of generations a second: the GUI hears of one every
         // 100 ms at most (and of every solved in-between), so the events never pile up.
-        struct Posted {
-            int segmentsDone = 0, solved = -1;
-            double at = -1;
-        };
-        auto posted = std::make_shared<Posted>();
-        run.tween.onProgress = [self, posted, segments](const timeline::TweenProgress& p) {
-            const int done = p.solved == p.toSolve ? segments : p.segment;
-            const bool stepped = done != posted->segmentsDone;
-            if (!stepped && p.solved == posted->solved && p.elapsed - posted->at < 0.1) return;
-            posted->segmentsDone = done;
-            posted->solved = p.solved;
-            posted->at = p.elapsed;
-            QMetaObject::invokeMethod(self, [self, p, stepped, done, segments] {
-                if (!self) return;
-                emit self->workProgress(p);
-                if (stepped) emit self->progress(done, segments);
-            });
-        };
+        run.tween.onProgress = timeline::throttled(
+            [self](const timeline::TweenProgress& p) {
+                QMetaObject::invokeMethod(self, [self, p] {
+                    if (self) emit self->workProgress(p);
+                });
+            },
+            0.1);
         try {
             timeline::Sequence seq = timeline::tweenAnimation(*volume, whole, run);
             *frames = std::move(seq.frames);
             QMetaObject::invokeMethod(self, [self, segments] {
-                if (self) emit self->progress(segments, segments);
+                if (self) emit self->segmentsDone(segments);
             });
         } catch (const Cancelled&) {
             // reported as cancelled below

@@ -22,7 +22,8 @@ class TweenRunner : public QObject {
     [[nodiscard]] bool running() const { return running_; }
 
   signals:
-    void progress(int segmentsDone, int segments);
+    /// All `segments` are tweened (just before finished).
+    void segmentsDone(int segments);
     /// Where the run is: in-between, generation, share done and the time left.
     void workProgress(const tfs::timeline::TweenProgress& progress);
     void finished(std::shared_ptr<const std::vector<tfs::timeline::Frame>> frames);

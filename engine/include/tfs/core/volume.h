@@ -2,6 +2,7 @@
 // A scalar volume in data units (HU for CT), with its voxel spacing. Voxels are stored as float
 // so that every reader and the renderer share one representation whatever the file's type.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -48,6 +49,11 @@ struct Volume {
     /// Physical extent (mm) from the first to the last voxel centre along each axis.
     [[nodiscard]] std::array<double, 3> extent() const {
         return {(dims[0] - 1) * spacing[0], (dims[1] - 1) * spacing[1], (dims[2] - 1) * spacing[2]};
+    }
+    /// Radius (mm) of the sphere around that box: what the renderer's camera frames.
+    [[nodiscard]] double boundingRadius() const {
+        const auto e = extent();
+        return 0.5 * std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     }
 };
 

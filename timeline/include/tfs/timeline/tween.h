@@ -30,6 +30,14 @@ struct TweenProgress {
     double eta = -1;              ///< seconds left, from the in-betweens solved; -1 until one is
 };
 
+using TweenProgressCallback = std::function<void(const TweenProgress&)>;
+
+/// `report`, passed a progress at most once every `seconds` of the run (TweenProgress::elapsed)
+/// and always when the count of solved in-betweens changed: for displays that cannot take
+/// every generation (a small search reports hundreds a second). `seconds` may be infinite
+/// (solved in-betweens only). Call the result from one thread, as the tween does.
+TweenProgressCallback throttled(TweenProgressCallback report, double seconds);
+
 struct TweenOptions {
     std::string metric = "edge+visibility";  ///< the energy (tfs/edit/energy.h)
     /// Per in-between frame: the edit's GA capped at 25 generations. Each in-between starts
@@ -58,7 +66,7 @@ struct TweenOptions {
     std::function<bool()> keepGoing;
     /// Told after every generation of every similarity in-between and when each is done, on the
     /// thread that tweens. Empty = no reports.
-    std::function<void(const TweenProgress&)> onProgress;
+    TweenProgressCallback onProgress;
     /// Identity of the volume in the cache key (e.g. path, size and mtime of the file).
     std::string volumeKey;
     /// false: frames that need no render to be made (keyframes, linear and ot in-betweens, cache
