@@ -322,10 +322,7 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
             r.referenced("", "metric", [&] { return parseEnergy(req.metric); });
         }
         req.metricOptions.threshold = r.number(j, "threshold", "", req.metricOptions.threshold);
-        r.referenced("", "threshold", [&] {
-            validateOptions(req.metricOptions);
-            return 0;
-        });
+        r.referenced("", "threshold", [&] { validateOptions(req.metricOptions); });
         req.linearSteps = r.integer(j, "linear_steps", "", 0, 0, 101);
         if (req.linearSteps == 1) r.fail("", "'linear_steps' must be 0 (automatic) or 2 to 101");
         if (j.contains("background")) {
