@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "tfs/core/error.h"
+#include "tfs/core/parallel.h"
 
 namespace tfs {
 
@@ -81,15 +82,31 @@ std::string compact(double v) {
 
 std::array<float, 2> valueRange(const Volume& volume) {
     if (volume.data.empty()) throw InputError(volume.source, "volume holds no voxels");
-    float lo = std::numeric_limits<float>::infinity();
-    float hi = -lo;
-    for (float v : volume.data) {
-        if (!std::isfinite(v))
-            throw InputError(volume.source, "volume holds NaN or infinite values");
-        lo = v < lo ? v : lo;
-        hi = v > hi ? v : hi;
-    }
-    return {lo, hi};
+    // Slabs in parallel (a clinical CT is half a gigabyte of floats); minima and maxima merge
+    // exactly.
+    constexpr int kSlabs = 64;
+    const std::size_t n = volume.data.size();
+    std::array<float, kSlabs> lo, hi;
+    lo.fill(std::numeric_limits<float>::infinity());
+    hi.fill(-std::numeric_limits<float>::infinity());
+    std::array<bool, kSlabs> bad{};
+    parallelFor(kSlabs, 0, [&](int s) {
+        // Locals: slabs that share cache lines must not write them per voxel.
+        float l = lo[s], h = hi[s];
+        bool finite = true;
+        for (std::size_t i = n * s / kSlabs, e = n * (s + 1) / kSlabs; i < e; ++i) {
+            const float v = volume.data[i];
+            finite = finite && std::isfinite(v);
+            l = v < l ? v : l;
+            h = v > h ? v : h;
+        }
+        lo[s] = l;
+        hi[s] = h;
+        bad[s] = !finite;
+    });
+    for (bool b : bad)
+        if (b) throw InputError(volume.source, "volume holds NaN or infinite values");
+    return {*std::min_element(lo.begin(), lo.end()), *std::max_element(hi.begin(), hi.end())};
 }
 
 void makeRightHanded(Volume& volume) {
@@ -110,7 +127,7 @@ void makeRightHanded(Volume& volume) {
     }
 }
 
-void validate(const Volume& volume) {
+std::array<float, 2> validate(const Volume& volume) {
     for (int d : volume.dims)
         if (d < 1)
             throw InputError(volume.source, "dimensions must be positive, got " +
@@ -132,7 +149,7 @@ void validate(const Volume& volume) {
         throw InputError(volume.source, "holds " + std::to_string(volume.data.size()) +
                                             " voxels, dimensions need " +
                                             std::to_string(volume.voxelCount()));
-    (void)valueRange(volume);
+    return valueRange(volume);
 }
 
 }  // namespace tfs

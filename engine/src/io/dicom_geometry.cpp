@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "tfs/core/error.h"
+#include "tfs/core/huge_pages.h"
 #include "tfs/core/vec3.h"
 
 namespace tfs::io_detail {
@@ -129,7 +130,7 @@ Volume stackToVolume(SliceStack stack, const std::string& file) {
     v.axes = {stack.row, stack.column, normal};
     v.orientationKnown = stack.orientationKnown;
     const std::size_t plane = std::size_t(stack.columns) * stack.rows;
-    v.data.resize(plane * count);
+    resizeForWriting(v.data, plane * count);
     std::size_t below = 0;
     for (int k = 0; k < count; ++k) {
         float* out = v.data.data() + plane * k;

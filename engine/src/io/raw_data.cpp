@@ -14,6 +14,8 @@
 #include <limits>
 
 #include "tfs/core/error.h"
+#include "tfs/core/huge_pages.h"
+#include "tfs/core/voxel_layout.h"
 
 namespace tfs::io_detail {
 
@@ -53,9 +55,6 @@ std::string gigabytes(double bytes) {
     return text;
 }
 
-// A voxel as loaded (float) and as prepared for rendering (value and gradient, 4 floats).
-constexpr double kBytesPerVoxelInMemory = 4 + 16;
-
 // Voxels decoded per read: large enough to amortise the calls, small enough to stay in cache.
 constexpr std::size_t kChunkVoxels = 1 << 18;
 
@@ -90,10 +89,12 @@ std::size_t expectedBytes(const std::array<int, 3>& dims, ScalarType type,
             throw InputError(file, "dimensions are too large");
         total *= static_cast<std::size_t>(d);
     }
-    // Checked before anything is allocated: a small (e.g. compressed) file can declare a volume
-    // no machine holds, and finding out by allocating takes gigabytes and minutes.
+    // Checked before anything is allocated (the volume's floats and the renderer's gradients): a
+    // small (e.g. compressed) file can declare a volume no machine holds, and finding out by
+    // allocating takes gigabytes and minutes.
     const double voxels = double(dims[0]) * dims[1] * dims[2];
-    const double needed = voxels * kBytesPerVoxelInMemory;
+    const double needed =
+        voxels * preparedBytesPerVoxel(resolveLayout(VoxelLayout::automatic, voxels));
     const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
     if (pages > 0 && pageSize > 0 && needed > double(pages) * double(pageSize))
         throw InputError(file, "a " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
@@ -117,7 +118,7 @@ void readVoxels(const fs::path& path, std::uintmax_t offset, std::size_t count, 
         throw InputError(displayName(path),
                          problem + ", dimensions and type need " + bytesText(need));
     }
-    out.resize(count);
+    resizeForWriting(out, count);
     float* dst = out.data();
     std::ifstream in(path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(offset));
@@ -194,7 +195,7 @@ void inflateVoxels(const fs::path& path, std::uintmax_t offset, std::size_t skip
     if ((skip + need) / 1100 > unread)
         throw InputError(file, "gzip data of " + bytesText(unread) + " cannot hold the " +
                                    bytesText(skip + need) + " that dimensions and type need");
-    out.resize(count);
+    resizeForWriting(out, count);
     float* dst = out.data();
     std::vector<unsigned char> chunk(
         std::max<std::size_t>(std::min(need, kChunkVoxels * voxel), 64));

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "tfs/core/error.h"
+#include "tfs/core/huge_pages.h"
 
 namespace tfs::io_detail {
 
@@ -135,7 +136,7 @@ Volume toVolume(vtkImageData* image, vtkDataArray* scalars, const std::string& f
         throw InputError(file, "holds " + std::to_string(scalars->GetNumberOfTuples()) +
                                    " voxels, dimensions need " +
                                    std::to_string(volume.voxelCount()));
-    volume.data.resize(volume.voxelCount());
+    resizeForWriting(volume.data, volume.voxelCount());
     void* raw = scalars->GetVoidPointer(0);
     float* out = volume.data.data();
     switch (scalars->GetDataType()) {

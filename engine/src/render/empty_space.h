@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tfs/core/parallel.h"
 #include "tfs/tf/lut.h"
 
 namespace tfs::render_detail {
@@ -132,7 +133,8 @@ BlockGrid makeBlockGrid(const std::array<int, 3>& dims, const Values& values) {
         g.blocks[q] = (g.cells[q] + kSkipBlock - 1) / kSkipBlock;
     }
     g.range.assign(std::size_t(g.blocks[0]) * g.blocks[1] * g.blocks[2], {0.0f, 0.0f});
-    for (int bz = 0; bz < g.blocks[2]; ++bz)
+    // Slabs of blocks in parallel: each writes its own ranges.
+    parallelFor(g.blocks[2], 0, [&](int bz) {
         for (int by = 0; by < g.blocks[1]; ++by)
             for (int bx = 0; bx < g.blocks[0]; ++bx) {
                 float lo = values(bx * kSkipBlock, by * kSkipBlock, bz * kSkipBlock), hi = lo;
@@ -149,6 +151,7 @@ BlockGrid makeBlockGrid(const std::array<int, 3>& dims, const Values& values) {
                         }
                 g.range[g.index(bx, by, bz)] = {lo, hi};
             }
+    });
     return g;
 }
 

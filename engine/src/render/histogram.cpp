@@ -17,7 +17,9 @@ ValueGradientHistogram valueGradientHistogram(const PreparedVolume& volume, doub
     h.counts.assign(static_cast<std::size_t>(valueBins) * gradientBins, 0);
     const double vSpan = valueMax > valueMin ? valueMax - valueMin : 1.0;
     const double gTop = gradientMax > 0 ? gradientMax : 1.0;
-    for (const auto& s : volume.impl().voxels) {
+    const auto& impl = volume.impl();
+    for (std::size_t i = 0, n = impl.volume.voxelCount(); i < n; ++i) {
+        const auto s = render_detail::voxelSample(impl, i);
         const double g = std::sqrt(double(s[1]) * s[1] + double(s[2]) * s[2] + double(s[3]) * s[3]);
         const double x = (s[0] - valueMin) / vSpan;
         if (g > gTop || x < 0 || x > 1) continue;

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <new>
+#include <utility>
 #include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,13 +17,52 @@
 
 namespace tfs {
 
+namespace render_detail {
+
+/// Memory for the voxel arrays: left default-initialised on resize (they are written in full
+/// right after, and zeroing gigabytes first, on one thread, cost seconds) and, from 32 MiB, in
+/// transparent huge pages where the system offers them on request (Linux's "madvise" mode):
+/// first touching a clinical CT's gradients in 4 KiB pages was most of their computation.
+void* allocateVoxels(std::size_t bytes);
+void freeVoxels(void* p, std::size_t bytes) noexcept;
+
+template <class T>
+struct UninitializedAllocator {
+    using value_type = T;
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) { return static_cast<T*>(allocateVoxels(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t n) noexcept { freeVoxels(p, n * sizeof(T)); }
+    template <class U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+    friend bool operator==(UninitializedAllocator, UninitializedAllocator) { return true; }
+};
+template <class T>
+using UninitializedVector = std::vector<T, UninitializedAllocator<T>>;
+
+}  // namespace render_detail
+
 struct PreparedVolume::Impl {
     Volume volume;
-    std::vector<std::array<float, 4>> voxels;  ///< value, gradient x, y, z (per mm)
+    /// Exact layout: value, gradient x, y, z (per mm). Empty in the compact layout.
+    render_detail::UninitializedVector<std::array<float, 4>> voxels;
+    /// Compact layout: a 0 and gradient x, y, z as codes (lanes as in `voxels`), gradient =
+    /// code * gradientScale. Empty in the exact layout.
+    render_detail::UninitializedVector<std::array<std::int16_t, 4>> codes;
+    std::array<float, 4> gradientScale{0.0f, 1.0f, 1.0f, 1.0f};
     float vmin = 0, vmax = 1, gmax = 1;
     std::array<double, 3> centre{};
     double radius = 1;
     render_detail::BlockGrid blocks;  ///< value range per block, for empty-space skipping
+
+    [[nodiscard]] bool compact() const { return !codes.empty(); }
 };
 
 namespace render_detail {
@@ -87,7 +128,10 @@ inline Corner corner(const PreparedVolume::Impl& v, const std::array<float, 3>& 
 /// Trilinear fetch of (value, gradient) at a voxel-index position inside the volume. The four
 /// channels of a voxel are one SSE register: the same products and sums as the scalar loop, in
 /// the same order, so both give the same bits.
+inline std::array<float, 4> fetchCompact(const PreparedVolume::Impl& v,
+                                         const std::array<float, 3>& p);
 inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+    if (v.compact()) return fetchCompact(v, p);
     const Corner q = corner(v, p);
     const std::array<float, 4>* c = v.voxels.data() + q.index;
     const std::size_t sx = 1, sy = q.sy, sz = q.sz;
@@ -117,8 +161,7 @@ inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::arra
 /// The interpolated value alone at a voxel-index position (what classifies a 1D TF's sample),
 /// from the volume's own floats (a quarter of the bytes of `voxels`): the same value, to the
 /// bit, as fetch()'s first channel.
-inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
-    const Corner q = corner(v, p);
+inline float fetchValue(const PreparedVolume::Impl& v, const Corner& q) {
     const float* c = v.volume.data.data() + q.index;
     const std::size_t sx = 1, sy = q.sy, sz = q.sz;
     const float c00 = c[0] + q.fx * (c[sx] - c[0]);
@@ -127,6 +170,53 @@ inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3
     const float c11 = c[sz + sy] + q.fx * (c[sz + sy + sx] - c[sz + sy]);
     const float c0 = c00 + q.fy * (c10 - c00), c1 = c01 + q.fy * (c11 - c01);
     return c0 + q.fz * (c1 - c0);
+}
+inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+    return fetchValue(v, corner(v, p));
+}
+
+/// Voxel i's value and gradient, in either layout.
+inline std::array<float, 4> voxelSample(const PreparedVolume::Impl& v, std::size_t i) {
+    if (!v.compact()) return v.voxels[i];
+    const auto& c = v.codes[i];
+    return {v.volume.data[i], c[1] * v.gradientScale[1], c[2] * v.gradientScale[2],
+            c[3] * v.gradientScale[3]};
+}
+
+/// fetch() in the compact layout: the value as fetchValue (the same bits as the exact layout's),
+/// the gradient as the trilinear mix of the codes, scaled once.
+inline std::array<float, 4> fetchCompact(const PreparedVolume::Impl& v,
+                                         const std::array<float, 3>& p) {
+    const Corner q = corner(v, p);
+    const std::array<std::int16_t, 4>* c = v.codes.data() + q.index;
+    const std::size_t sx = 1, sy = q.sy, sz = q.sz;
+    std::array<float, 4> out;
+#if defined(__SSE2__)
+    const auto at = [&](std::size_t o) {
+        const __m128i x = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(c[o].data()));
+        return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(x, x), 16));
+    };
+    const auto lerp = [](__m128 a, __m128 b, __m128 t) {
+        return _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
+    };
+    const __m128 tx = _mm_set1_ps(q.fx), ty = _mm_set1_ps(q.fy), tz = _mm_set1_ps(q.fz);
+    const __m128 c00 = lerp(at(0), at(sx), tx), c10 = lerp(at(sy), at(sy + sx), tx);
+    const __m128 c01 = lerp(at(sz), at(sz + sx), tx), c11 = lerp(at(sz + sy), at(sz + sy + sx), tx);
+    const __m128 g = lerp(lerp(c00, c10, ty), lerp(c01, c11, ty), tz);
+    _mm_storeu_ps(out.data(), _mm_mul_ps(g, _mm_loadu_ps(v.gradientScale.data())));
+#else
+    for (int ch = 1; ch < 4; ++ch) {
+        const auto f = [&](std::size_t o) { return float(c[o][ch]); };
+        const float c00 = f(0) + q.fx * (f(sx) - f(0));
+        const float c10 = f(sy) + q.fx * (f(sy + sx) - f(sy));
+        const float c01 = f(sz) + q.fx * (f(sz + sx) - f(sz));
+        const float c11 = f(sz + sy) + q.fx * (f(sz + sy + sx) - f(sz + sy));
+        const float c0 = c00 + q.fy * (c10 - c00), c1 = c01 + q.fy * (c11 - c01);
+        out[ch] = (c0 + q.fz * (c1 - c0)) * v.gradientScale[ch];
+    }
+#endif
+    out[0] = fetchValue(v, q);
+    return out;
 }
 
 /// Shading factors of one sample: colour' = diffuse * colour + specular (white).

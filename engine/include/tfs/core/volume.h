@@ -66,8 +66,9 @@ std::array<float, 2> valueRange(const Volume& volume);
 void makeRightHanded(Volume& volume);
 
 /// Checks dims > 0, data size = voxel count, spacing finite and in [1e-9, 1e9] mm, origin
-/// finite, values finite.
+/// finite, values finite; returns the value range (valueRange), which costs a pass over the
+/// voxels that callers needing both need not repeat.
 /// Throws InputError naming volume.source.
-void validate(const Volume& volume);
+std::array<float, 2> validate(const Volume& volume);
 
 }  // namespace tfs

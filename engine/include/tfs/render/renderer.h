@@ -7,6 +7,7 @@
 #include "tfs/core/camera.h"
 #include "tfs/core/image.h"
 #include "tfs/core/volume.h"
+#include "tfs/core/voxel_layout.h"
 #include "tfs/render/clipping.h"
 #include "tfs/tf/lut.h"
 
@@ -43,15 +44,14 @@ struct RenderSettings {
     bool skipEmptySpace = true;
 };
 
-/// A volume made ready for rendering: value and gradient interleaved per voxel (so one trilinear
-/// fetch yields both), the ranges the classification grid spans and a min-max block grid for
-/// empty-space skipping. Build once, render often. Memory per voxel: the volume itself (4 bytes,
-/// float) and value + gradient (16 bytes); moving the volume in (std::move) avoids a second copy
-/// of the first.
+/// A volume made ready for rendering: each voxel's gradient (VoxelLayout), the ranges the
+/// classification grid spans and a min-max block grid for empty-space skipping. Build once,
+/// render often. Memory per voxel: the volume itself (4 bytes, float) and 16 bytes (exact) or
+/// 8 (compact); moving the volume in (std::move) avoids a second copy of the first.
 class PreparedVolume {
   public:
     /// Throws InputError when the volume fails validate().
-    explicit PreparedVolume(Volume volume);
+    explicit PreparedVolume(Volume volume, VoxelLayout layout = VoxelLayout::automatic);
     ~PreparedVolume();
     PreparedVolume(PreparedVolume&&) noexcept;
     PreparedVolume& operator=(PreparedVolume&&) noexcept;
@@ -61,6 +61,8 @@ class PreparedVolume {
     [[nodiscard]] float valueMax() const;
     /// The 99.5th percentile of gradient magnitude: the top of the 2D TF's gradient axis.
     [[nodiscard]] float gradientMax() const;
+    /// exact or compact (never automatic).
+    [[nodiscard]] VoxelLayout layout() const;
     /// The classification grid for these settings.
     [[nodiscard]] LutDomain lutDomain(const RenderSettings& settings, bool twoD) const;
 
