@@ -286,7 +286,10 @@ void StudioTest::dragOrbitsAtReducedResolution() {
     QTest::mouseMove(viewport, c + QPoint(40, 0));
     QVERIFY(std::abs(model->camera().azimuth - azimuth) > 1.0);
     RenderController* renders = window_->renders();
-    QVERIFY(renders->interactiveViewportSize() < renders->fullViewportSize());
+    // Full resolution while dragging up to kMaxDragRender (the direct path keeps up), less above.
+    QCOMPARE(renders->interactiveViewportSize(),
+             std::min(renders->fullViewportSize(), kMaxDragRender));
+    QVERIFY(renders->fullViewportSize() > kMaxDragRender);
     QCOMPARE(renders->lastViewportSize(), renders->interactiveViewportSize());
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, c + QPoint(40, 0));
     QCOMPARE(renders->lastViewportSize(), renders->fullViewportSize());

@@ -10,6 +10,11 @@
 
 namespace tfs::gui {
 
+/// The largest image rendered while the camera is dragged: the direct path renders 256 px in
+/// 19 ms on two free cores (docs/benchmarks.md), 512 px in 68, so a drag stays above 10 frames
+/// a second at 256 under load too.
+inline constexpr int kMaxDragRender = 256;
+
 class StudioModel;
 
 class RenderController : public QObject {
@@ -45,7 +50,7 @@ class RenderController : public QObject {
     StudioModel* model_;
     AsyncRenderer renderer_;
     QImage viewport_;
-    int fullSize_ = 384, interactiveSize_ = 128, lastViewportSize_ = 0;
+    int fullSize_ = 384, interactiveSize_ = kMaxDragRender, lastViewportSize_ = 0;
     int thumbnailSize_ = 72;
     QSet<int> thumbnailsAsked_;  ///< history items whose thumbnail is on its way
 };

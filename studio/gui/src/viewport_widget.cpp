@@ -147,7 +147,7 @@ void connectCameraMoves(ViewportWidget* viewport, StudioModel* model, RenderCont
         if (!viewport->isVisible()) return;
         const int side = int(viewport->imageRect().width() * viewport->devicePixelRatioF());
         const int full = std::clamp(side / 16 * 16, 128, kMaxViewportRender);
-        renders->setViewportSizes(full, std::max(96, full / 3 / 16 * 16), true);
+        renders->setViewportSizes(full, std::min(full, kMaxDragRender), true);
     });
 }
 

@@ -68,7 +68,7 @@ class StudioModel;
 
 /// Makes `viewport`'s finished moves undo steps, keeps its turntable axis on the open volume's
 /// superior direction, and renders the view at the size it is shown at (capped at
-/// kMaxViewportRender; a third of it while dragging).
+/// kMaxViewportRender; while dragging at that size up to kMaxDragRender).
 void connectCameraMoves(ViewportWidget* viewport, StudioModel* model, RenderController* renders);
 
 inline constexpr int kMaxViewportRender = 1024;
