@@ -119,6 +119,28 @@ void TimelineModel::setFisheye(int focus, double distortion) {
     emit durationsChanged();
 }
 
+void TimelineModel::setTracks(const timeline::Tracks& tracks) {
+    tracks_ = tracks;
+    bump();
+    emit tracksChanged();
+}
+
+std::vector<double> TimelineModel::keyTimes() const {
+    timeline::Animation a;
+    a.fps = fps_;
+    a.keyframes = keys_;
+    a.segments = segments_;
+    return timeline::keyTimes(a);
+}
+
+double TimelineModel::end() const {
+    timeline::Animation a;
+    a.fps = fps_;
+    a.keyframes = keys_;
+    a.segments = segments_;
+    return timeline::animationEnd(a);
+}
+
 timeline::SequenceOptions TimelineModel::tweenOptions(const StudioModel& studio) {
     timeline::SequenceOptions options;
     const EditSettings& edit = studio.editSettings();
@@ -169,6 +191,7 @@ void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     emit keyframesChanged();
     emit settingsChanged();
     emit durationsChanged();
+    emit tracksChanged();
 }
 
 std::vector<double> TimelineModel::displayDurations() const {

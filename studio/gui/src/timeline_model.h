@@ -70,8 +70,19 @@ class TimelineModel : public QObject {
     [[nodiscard]] std::vector<double> displayDurations() const;
     void setFrames(std::vector<timeline::Frame> frames);
 
+    /// The camera, clipping and caption tracks (project version 2). Keys past the timeline's
+    /// end (after a keyframe went) stay here and are left out of toAnimation.
+    [[nodiscard]] const timeline::Tracks& tracks() const { return tracks_; }
+    /// Replaces the tracks without undo (SetTracksCommand calls it); the tweens stay, so that
+    /// a drag does not throw them away at every step (Generate renders them with the tracks).
+    void setTracks(const timeline::Tracks& tracks);
+    /// The TF track's key times and the animation's end (seconds), by timeline::keyTimes and
+    /// timeline::animationEnd.
+    [[nodiscard]] std::vector<double> keyTimes() const;
+    [[nodiscard]] double end() const;
+
     /// Counts every change of what the project file holds (keyframes, segments, holds, size,
-    /// rate, fisheye): work started on one revision can tell that the timeline moved on.
+    /// rate, fisheye, tracks): work started on one revision can tell that the timeline moved on.
     [[nodiscard]] quint64 revision() const { return revision_; }
 
   signals:
@@ -82,6 +93,7 @@ class TimelineModel : public QObject {
     void settingsChanged();   ///< the frame size or rate
     void durationsChanged();  ///< a hold, the rate or the fisheye
     void revisionChanged();
+    void tracksChanged();
 
   private:
     void bump();
@@ -89,8 +101,6 @@ class TimelineModel : public QObject {
     std::vector<timeline::Keyframe> keys_;
     std::vector<timeline::Segment> segments_;
     std::vector<timeline::LodMerge> lod_;  ///< the file's merges, kept while the keys stay
-    /// The project's camera, clipping and caption tracks (version 2), kept as read: the studio
-    /// has no controls for them yet; keys past the timeline's end are left out of toAnimation.
     timeline::Tracks tracks_;
     std::vector<QImage> thumbs_;
     timeline::Sequence sequence_;

@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "async_renderer.h"
@@ -26,6 +27,7 @@
 #include "tfs/core/error.h"
 #include "tfs/timeline/lod.h"
 #include "timeline_model.h"
+#include "track_view.h"
 #include "tween_runner.h"
 #include "undo_commands.h"
 #include "viewport_widget.h"
@@ -76,6 +78,8 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       frameLabel_(new QLabel(this)),
       preview_(new ViewportWidget(this)),
       ruler_(new DurationRuler(this)),
+      tracks_(new TrackView(timeline, studio->undoStack(), this)),
+      keyCamera_(new QPushButton(tr("Key camera"), this)),
       frameSize_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
       distortion_(new QDoubleSpinBox(this)),
@@ -88,6 +92,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
     connectRuler();
     connectRunner();
     connectPlayback();
+    connectTracks();
     showSettings();
 }
 
@@ -147,6 +152,15 @@ void TimelinePanel::buildLayout() {
     right->addWidget(preview_, 1);
     right->addWidget(ruler_);
     right->addLayout(playRow);
+    // The key buttons stand beside the track rows: a row of their own would make the tab too
+    // tall for a 600-pixel screen.
+    auto* trackButtons = new QVBoxLayout;
+    trackButtons->addWidget(keyCamera_);
+    trackButtons->addStretch(1);
+    auto* trackRow = new QHBoxLayout;
+    trackRow->addWidget(tracks_, 1);
+    trackRow->addLayout(trackButtons);
+    right->addLayout(trackRow);
     // The controls scroll rather than hold the window taller than a laptop screen.
     auto* controls = new QWidget(this);
     controls->setLayout(left);
@@ -305,6 +319,44 @@ void TimelinePanel::connectPlayback() {
     });
 }
 
+void TimelinePanel::connectTracks() {
+    keyCamera_->setToolTip(tr("Key the view's camera on the camera track at the playhead"));
+    connect(keyCamera_, &QPushButton::clicked, this, &TimelinePanel::keyCamera);
+    connect(tracks_, &TrackView::error, studio_, &StudioModel::error);
+    connect(tracks_, &TrackView::keyframeSelected, this, [this](int k) {
+        if (k >= 0 && k < keys_->count()) keys_->setCurrentRow(k);
+    });
+    // The playhead picks the tweened frame nearest its time (the frame then sets the playhead).
+    connect(tracks_, &TrackView::playheadMoved, this, [this](double t) {
+        const auto& frames = timeline_->frames();
+        if (frames.empty()) return;
+        int best = 0;
+        for (int i = 1; i < int(frames.size()); ++i)
+            if (std::abs(frames[i].time - t) < std::abs(frames[best].time - t)) best = i;
+        scrub_->setValue(best);
+    });
+}
+
+void TimelinePanel::addTrackKey(AnyTrackKey key, const QString& text) {
+    timeline::Tracks after = timeline_->tracks();
+    std::string why;
+    const double t = tracks_->playhead();
+    const int got = insertKey(after, std::move(key), t, timeline_->end(), true, why);
+    if (got < 0) {
+        emit studio_->error(
+            tr("%1 at %2 s: %3").arg(text).arg(t, 0, 'f', 2).arg(QString::fromStdString(why)));
+        return;
+    }
+    studio_->undoStack()->push(new SetTracksCommand(timeline_, timeline_->tracks(), after,
+                                                    tr("%1 at %2 s").arg(text).arg(t, 0, 'f', 2)));
+}
+
+void TimelinePanel::keyCamera() {
+    timeline::CameraKey key;
+    key.camera = studio_->camera();
+    addTrackKey(key, tr("Key camera"));
+}
+
 TimelinePanel::~TimelinePanel() {
     timer_->stop();
     while (merging_) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
@@ -417,6 +469,7 @@ void TimelinePanel::showFrame(int index) {
     preview_->setImage(images[index]);
     ruler_->setCurrent(index);
     const timeline::Frame& f = timeline_->frames()[index];
+    tracks_->setPlayhead(f.time);
     frameLabel_->setText(tr("frame %1 / %2 (segment %3, %4)")
                              .arg(index + 1)
                              .arg(images.size())

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tfs/timeline/tween.h"
+#include "track_edit.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -21,6 +22,7 @@ namespace tfs::gui {
 class AsyncRenderer;
 class DurationRuler;
 class SegmentTable;
+class TrackView;
 class StudioModel;
 class TimelineModel;
 class TweenRunner;
@@ -46,6 +48,9 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] QDoubleSpinBox* fpsBox() const { return fps_; }
     [[nodiscard]] QDoubleSpinBox* distortionBox() const { return distortion_; }
     [[nodiscard]] QDoubleSpinBox* holdBox() const { return hold_; }
+    [[nodiscard]] TrackView* trackView() const { return tracks_; }
+    [[nodiscard]] QPushButton* keyCameraButton() const { return keyCamera_; }
+    [[nodiscard]] ViewportWidget* preview() const { return preview_; }
     /// The last merge started (its keyframes and votes).
     [[nodiscard]] const timeline::LodMerge& lastMerge() const { return lastMerge_; }
 
@@ -55,6 +60,9 @@ class TimelinePanel : public QWidget {
     void removeKeyframe();
     void generate();
     void showFrame(int index);
+    /// Keys the studio's camera on the camera track at the playhead (replacing a key there),
+    /// one undo step.
+    void keyCamera();
     /// LOD: fuses the selected successive keyframes into one with the votes of the vote table,
     /// in the background.
     /// Returns false (with a message) when the selection is not a run of two or more.
@@ -69,6 +77,9 @@ class TimelinePanel : public QWidget {
     void connectRuler();
     void connectRunner();
     void connectPlayback();
+    void connectTracks();
+    /// Puts `key` at the playhead on its track as one undo step; error() when it cannot go.
+    void addTrackKey(AnyTrackKey key, const QString& text);
 
     void rebuildKeyframes();
     /// Shows the model's size, rate, fisheye (focus = the selected keyframe) and hold.
@@ -94,6 +105,8 @@ class TimelinePanel : public QWidget {
     QLabel* frameLabel_;
     ViewportWidget* preview_;
     DurationRuler* ruler_;
+    TrackView* tracks_;
+    QPushButton* keyCamera_;
     QSpinBox* frameSize_;
     QDoubleSpinBox* fps_;
     QDoubleSpinBox* distortion_;

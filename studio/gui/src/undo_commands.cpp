@@ -48,6 +48,16 @@ RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyfra
 void RemoveKeyframeCommand::undo() { timeline_->restoreKeyframe(removed_); }
 void RemoveKeyframeCommand::redo() { removed_ = timeline_->removeKeyframe(keyframe_); }
 
+SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks before,
+                                   timeline::Tracks after, const QString& text)
+    : QUndoCommand(text),
+      timeline_(timeline),
+      before_(std::move(before)),
+      after_(std::move(after)) {}
+
+void SetTracksCommand::undo() { timeline_->setTracks(before_); }
+void SetTracksCommand::redo() { timeline_->setTracks(after_); }
+
 SetCameraCommand::SetCameraCommand(RenderController* renders, const Camera& before,
                                    const Camera& after, const QString& text, bool zoomStep)
     : QUndoCommand(text), renders_(renders), before_(before), after_(after), zoomStep_(zoomStep) {

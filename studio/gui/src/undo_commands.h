@@ -1,6 +1,7 @@
 #pragma once
 // Undoable changes of the document: the target TF (edits, TF editor, history), a source TF,
-// a keyframe's hold (retiming on the timeline), the removal of a keyframe and camera moves.
+// a keyframe's hold (retiming on the timeline), the removal of a keyframe, the tracks and camera
+// moves.
 #include <QElapsedTimer>
 #include <QUndoCommand>
 #include <optional>
@@ -64,6 +65,20 @@ class RemoveKeyframeCommand : public QUndoCommand {
     TimelineModel* timeline_;
     int keyframe_;
     RemovedKeyframe removed_;
+};
+
+/// A change of the camera, clipping or caption tracks (a key moved, added, pasted or deleted):
+/// both states whole, the tracks are a few keys.
+class SetTracksCommand : public QUndoCommand {
+  public:
+    SetTracksCommand(TimelineModel* timeline, timeline::Tracks before, timeline::Tracks after,
+                     const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    timeline::Tracks before_, after_;
 };
 
 /// A camera move: a whole drag, a view button, the best viewpoint. Wheel steps in quick

@@ -1,0 +1,227 @@
+// The track rows of the timeline as a user meets them: keys placed at the playhead, dragged in
+// time (never onto or past a neighbour), copied, pasted and deleted, each one undo step, and the
+// keyed tracks saved in the project file and read back.
+#include <QListWidget>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "gui_test_support.h"
+#include "message_bar.h"
+#include "tfs/tf/tf_io.h"
+#include "tfs/timeline/project.h"
+#include "timeline_model.h"
+#include "track_view.h"
+
+using namespace tfs;
+using namespace tfs::gui;
+using namespace tfs::gui::testing;
+
+class TracksTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void init();
+    void keyCameraPutsTheViewAtThePlayhead();
+    void draggingAKeyMovesItAndUndoRestoresIt();
+    void twoKeysCannotShareATime();
+    void copyPastePutsAKeyAtThePlayhead();
+    void deleteIsOneUndoStep();
+    void clickingATfKeySelectsItsKeyframe();
+    void keyedTracksAreSavedAndReloaded();
+    void cleanupTestCase();
+
+  private:
+    /// Two camera keys, at 0.2 s (azimuth 0) and 0.8 s (azimuth 40), through the buttons.
+    void keyTwoCameras();
+    void drag(const QPointF& from, double toSeconds);
+
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir scratch_;
+    TrackView* view_ = nullptr;
+    TimelineModel* timeline_ = nullptr;
+};
+
+void TracksTest::initTestCase() {
+    isolate("tfstudio-tracks-tests");
+    QVERIFY(scratch_.isValid());
+    window_ = windowOnSampleVolume();
+    QVERIFY(window_);
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
+    window_->tabs()->setCurrentWidget(window_->timelinePanel());
+    view_ = window_->timelinePanel()->trackView();
+    timeline_ = window_->timeline();
+}
+
+void TracksTest::init() {
+    // Two keyframes, one segment of 10 frames at 10 fps: the animation runs 0..1 s.
+    while (!timeline_->keyframes().empty()) timeline_->removeKeyframe(0);
+    timeline_->setTracks({});
+    timeline_->setFps(10);
+    for (const char* name : {"tf/ct-skin.json", "tf/ct-bone.json"})
+        timeline_->addKeyframe(loadTransferFunction(samplePath(name).toStdString()), name);
+    timeline_->setSegment(0, {timeline::TweenMethod::Linear, 10});
+    window_->renders()->setCamera(Camera{}, false);
+    QCOMPARE(timeline_->end(), 1.0);
+}
+
+void TracksTest::keyTwoCameras() {
+    view_->setPlayhead(0.2);
+    window_->timelinePanel()->keyCameraButton()->click();
+    Camera turned;
+    turned.azimuth = 40;
+    window_->renders()->setCamera(turned, false);
+    view_->setPlayhead(0.8);
+    window_->timelinePanel()->keyCameraButton()->click();
+    QVERIFY2(int(timeline_->tracks().camera.size()) == 2,
+             qPrintable(window_->messageBar()->text()));
+}
+
+void TracksTest::drag(const QPointF& from, double toSeconds) {
+    const QPoint start = from.toPoint();
+    const QPoint end(int(std::lround(view_->xOf(toSeconds))), start.y());
+    QTest::mousePress(view_, Qt::LeftButton, {}, start);
+    QTest::mouseMove(view_, (start + end) / 2);
+    QTest::mouseMove(view_, end);
+    QTest::mouseRelease(view_, Qt::LeftButton, {}, end);
+}
+
+void TracksTest::keyCameraPutsTheViewAtThePlayhead() {
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    keyTwoCameras();
+    QCOMPARE(undo->index(), steps + 2);
+    const auto& keys = timeline_->tracks().camera;
+    QCOMPARE(keys[0].time, 0.2);
+    QCOMPARE(keys[0].camera.azimuth, 0.0);
+    QCOMPARE(keys[1].time, 0.8);
+    QCOMPARE(keys[1].camera.azimuth, 40.0);
+    // Keying again at a key's time replaces that key rather than stacking a second one.
+    Camera other;
+    other.azimuth = 75;
+    window_->renders()->setCamera(other, false);
+    window_->timelinePanel()->keyCameraButton()->click();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 2);
+    QCOMPARE(timeline_->tracks().camera[1].camera.azimuth, 75.0);
+    undo->undo();
+    QCOMPARE(timeline_->tracks().camera[1].camera.azimuth, 40.0);
+    undo->undo();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 1);
+}
+
+void TracksTest::draggingAKeyMovesItAndUndoRestoresIt() {
+    keyTwoCameras();
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    drag(view_->keyPoint(TrackView::CameraRow, 0), 0.5);
+    QCOMPARE(undo->index(), steps + 1);  // the whole drag, one step
+    const double pixel = view_->timeAt(1) - view_->timeAt(0);
+    const double moved = timeline_->tracks().camera[0].time;
+    QVERIFY2(std::abs(moved - 0.5) <= 1.5 * pixel, qPrintable(QString::number(moved)));
+    QCOMPARE(timeline_->tracks().camera[0].camera.azimuth, 0.0);  // the key moved, not its value
+    undo->undo();
+    QCOMPARE(timeline_->tracks().camera[0].time, 0.2);
+    undo->redo();
+    QCOMPARE(timeline_->tracks().camera[0].time, moved);
+}
+
+void TracksTest::twoKeysCannotShareATime() {
+    keyTwoCameras();
+    // Dragged past its neighbour, the first key stops just before it.
+    drag(view_->keyPoint(TrackView::CameraRow, 0), 0.95);
+    const auto& keys = timeline_->tracks().camera;
+    QCOMPARE(int(keys.size()), 2);
+    QVERIFY(keys[0].time < keys[1].time);
+    QVERIFY(keys[0].time > 0.7);
+    QCOMPARE(keys[1].time, 0.8);
+    // And the last key stays inside the animation.
+    drag(view_->keyPoint(TrackView::CameraRow, 1), 3.0);
+    QVERIFY(timeline_->tracks().camera[1].time <= timeline_->end());
+    // toAnimation validates the tracks: it throws for two keys at one time.
+    QCOMPARE(int(timeline_->toAnimation(*window_->model()).tracks.camera.size()), 2);
+    // Pasting onto a key's time is refused.
+    view_->select(TrackView::CameraRow, 0);
+    view_->copySelected();
+    view_->setPlayhead(timeline_->tracks().camera[1].time);
+    QSignalSpy errors(view_, &TrackView::error);
+    view_->paste();
+    QCOMPARE(errors.count(), 1);
+    QCOMPARE(int(timeline_->tracks().camera.size()), 2);
+}
+
+void TracksTest::copyPastePutsAKeyAtThePlayhead() {
+    keyTwoCameras();
+    QUndoStack* undo = window_->model()->undoStack();
+    QTest::mouseClick(view_, Qt::LeftButton, {},
+                      view_->keyPoint(TrackView::CameraRow, 1).toPoint());
+    QCOMPARE(view_->selectedRow(), int(TrackView::CameraRow));
+    QCOMPARE(view_->selectedIndex(), 1);
+    view_->setFocus();
+    QTest::keyClick(view_, Qt::Key_C, Qt::ControlModifier);
+    view_->setPlayhead(0.5);
+    const int steps = undo->index();
+    QTest::keyClick(view_, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(undo->index(), steps + 1);
+    const auto& keys = timeline_->tracks().camera;
+    QCOMPARE(int(keys.size()), 3);
+    QCOMPARE(keys[1].time, 0.5);
+    QCOMPARE(keys[1].camera.azimuth, 40.0);  // a copy of the key at 0.8 s
+    QCOMPARE(keys[2].time, 0.8);
+    undo->undo();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 2);
+}
+
+void TracksTest::deleteIsOneUndoStep() {
+    keyTwoCameras();
+    QUndoStack* undo = window_->model()->undoStack();
+    QTest::mouseClick(view_, Qt::LeftButton, {},
+                      view_->keyPoint(TrackView::CameraRow, 0).toPoint());
+    const int steps = undo->index();
+    view_->setFocus();
+    QTest::keyClick(view_, Qt::Key_Delete);
+    QCOMPARE(undo->index(), steps + 1);
+    QCOMPARE(int(timeline_->tracks().camera.size()), 1);
+    QCOMPARE(timeline_->tracks().camera[0].time, 0.8);
+    undo->undo();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 2);
+    QCOMPARE(timeline_->tracks().camera[0].time, 0.2);
+}
+
+void TracksTest::clickingATfKeySelectsItsKeyframe() {
+    QListWidget* strip = window_->timelinePanel()->keyframeStrip();
+    strip->setCurrentRow(0);
+    const QPointF second = view_->keyPoint(TrackView::TfRow, 1);
+    QCOMPARE(second.x(), view_->xOf(1.0));  // keyframe 2 at 10 frames / 10 fps
+    QTest::mouseClick(view_, Qt::LeftButton, {}, second.toPoint());
+    QCOMPARE(strip->currentRow(), 1);
+}
+
+void TracksTest::keyedTracksAreSavedAndReloaded() {
+    keyTwoCameras();
+    timeline::Tracks tracks = timeline_->tracks();
+    for (double t : {0.1, 0.9}) {
+        timeline::ClippingKey key;
+        key.time = t;
+        key.clipping.planes.push_back({{1, 0, 0}, 20 + 100 * t});
+        key.clipping.cap = true;
+        tracks.clipping.push_back(key);
+    }
+    timeline_->setTracks(tracks);
+    const QString path = scratch_.filePath("keyed.json");
+    QVERIFY(window_->saveProject(path));
+    timeline_->setTracks({});
+    QVERIFY(window_->openProject(path));
+    const timeline::Tracks& read = timeline_->tracks();
+    QCOMPARE(int(read.camera.size()), 2);
+    QCOMPARE(read.camera[1].time, 0.8);
+    QCOMPARE(read.camera[1].camera.azimuth, 40.0);
+    QCOMPARE(int(read.clipping.size()), 2);
+    QCOMPARE(read.clipping[1].time, 0.9);
+    QCOMPARE(read.clipping[1].clipping.planes[0].d, 110.0);
+    QVERIFY(read.clipping[1].clipping.cap);
+}
+
+void TracksTest::cleanupTestCase() { window_.reset(); }
+
+QTEST_MAIN(TracksTest)
+#include "tracks_test.moc"
