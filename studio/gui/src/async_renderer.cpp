@@ -44,6 +44,7 @@ void AsyncRenderer::start(int channel, RenderJob job) {
         try {
             RenderSettings settings;
             settings.width = settings.height = job.size;
+            settings.clipping = job.clipping;
             raw = std::make_shared<const Image>(render(*job.volume, job.tf, job.camera, settings));
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());

@@ -19,6 +19,7 @@ struct RenderJob {
     TransferFunction tf;
     Camera camera;
     int size = 256;  ///< square image
+    Clipping clipping;
 };
 
 class AsyncRenderer : public QObject {

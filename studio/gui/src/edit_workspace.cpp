@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 #include <map>
 
+#include "clipping_panel.h"
 #include "edit_runner.h"
 #include "file_folders.h"
 #include "history_labels.h"
@@ -44,7 +45,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
       status_(new QLabel(this)),
       history_(new QListWidget(this)),
       size_(new QSpinBox(this)),
-      generations_(new QSpinBox(this)) {
+      generations_(new QSpinBox(this)),
+      clipping_(new ClippingPanel(model, this)) {
     auto* slotsHost = new QWidget(this);
     slotsLayout_ = new QHBoxLayout(slotsHost);
     slotsLayout_->setContentsMargins(0, 0, 0, 0);
@@ -115,7 +117,18 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     // In the form, not the row of view buttons: that row sets the tab's least width (640 px).
     QCheckBox* letters = (new ViewAnnotations(viewport_, model_))->makeToggle(this);
     letters->setText(tr("Letters and scale bar"));
-    settings->insertRow(1, tr("Overlay"), letters);
+    auto* clip = new QPushButton(tr("Clipping..."), this);
+    clip->setObjectName("clipping");
+    clip->setToolTip(tr("Crop box and clip planes of every render and edit (mm)"));
+    connect(clip, &QPushButton::clicked, this, [this] {
+        clipping_->show();
+        clipping_->raise();
+    });
+    auto* overlay = new QHBoxLayout;
+    overlay->addWidget(letters);
+    overlay->addWidget(clip);
+    overlay->addStretch(1);
+    settings->insertRow(1, tr("Overlay"), overlay);
 
     views->addStretch(1);
     auto* buttons = new QHBoxLayout;

@@ -16,6 +16,7 @@ class QSpinBox;
 
 namespace tfs::gui {
 
+class ClippingPanel;
 class EditRunner;
 class RenderController;
 class SourceSlotWidget;
@@ -39,6 +40,7 @@ class EditWorkspace : public QWidget {
     [[nodiscard]] QListWidget* historyStrip() const { return history_; }
     [[nodiscard]] EditRunner* runner() const { return runner_; }
     [[nodiscard]] const QImage& previewImage() const { return preview_; }
+    [[nodiscard]] ClippingPanel* clippingPanel() const { return clipping_; }
 
   public slots:
     void runEdit();
@@ -72,6 +74,7 @@ class EditWorkspace : public QWidget {
     QSpinBox* size_;
     QSpinBox* generations_;
     QImage preview_;
+    ClippingPanel* clipping_;
     std::vector<EditOp> runningOps_;              ///< names the undo step and history item
     int runningGenerations_ = 0;                  ///< the generations asked for
     std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot

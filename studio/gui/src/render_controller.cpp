@@ -18,6 +18,12 @@ RenderController::RenderController(StudioModel* model, QObject* parent)
     });
     connect(model_, &StudioModel::targetChanged, this, [this] { renderViewport(fullSize_); });
     connect(model_, &StudioModel::sourcesChanged, this, &RenderController::renderAllSources);
+    // The sources are what an edit compares against: they show the clipped volume too, once
+    // a handle drag ends.
+    connect(model_, &StudioModel::clippingChanged, this, [this](bool interactive) {
+        renderViewport(interactive ? interactiveSize_ : fullSize_);
+        if (!interactive) renderAllSources();
+    });
     connect(model_, &StudioModel::sourceChanged, this, [this](int i) {
         if (i < int(model_->sources().size()) && !model_->sources()[i].image) renderSource(i);
     });
@@ -51,14 +57,15 @@ void RenderController::moveCamera(const Camera& before, const Camera& after, con
 void RenderController::renderViewport(int size) {
     if (!model_->volume() || !model_->targetTf()) return;
     lastViewportSize_ = size;
-    renderer_.request(Viewport, {model_->volume(), *model_->targetTf(), model_->camera(), size});
+    renderer_.request(Viewport, {model_->volume(), *model_->targetTf(), model_->camera(), size,
+                                 model_->clipping()});
 }
 
 void RenderController::renderSource(int index) {
     if (!model_->volume()) return;
     const SourceSlot& slot = model_->sources()[index];
-    renderer_.request(SourceBase + index,
-                      {model_->volume(), slot.tf, model_->camera(), model_->editSettings().size});
+    renderer_.request(SourceBase + index, {model_->volume(), slot.tf, model_->camera(),
+                                           model_->editSettings().size, model_->clipping()});
 }
 
 void RenderController::renderAllSources() {

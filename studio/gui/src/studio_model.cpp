@@ -48,6 +48,7 @@ void StudioModel::openVolume(const QString& path) {
         }
         volume_ = outcome.volume;
         volumePath_ = path;
+        clipping_ = {};
         const Volume& v = volume_->volume();
         // An oriented volume opens on its anterior view unless the camera was set already.
         const bool untouched =
@@ -78,7 +79,13 @@ void StudioModel::openVolume(const QString& path) {
 void StudioModel::setVolume(Volume volume, const QString& path) {
     volume_ = std::make_shared<const PreparedVolume>(std::move(volume));
     volumePath_ = path;
+    clipping_ = {};
     emit volumeChanged();
+}
+
+void StudioModel::setClipping(const Clipping& clipping, bool interactive) {
+    clipping_ = clipping;
+    emit clippingChanged(interactive);
 }
 
 void StudioModel::setCamera(const Camera& camera) {
@@ -227,6 +234,7 @@ EditRequest StudioModel::buildRequest(std::vector<std::vector<int>>* slotIndices
     EditRequest request;
     request.camera = camera_;
     request.render.width = request.render.height = settings_.size;
+    request.render.clipping = clipping_;
     request.metric = settings_.metric;
     request.optimizerSettings.maxGenerations = settings_.generations;
     request.optimizerSettings.population = settings_.population;

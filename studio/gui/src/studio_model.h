@@ -1,6 +1,6 @@
 #pragma once
-// The studio's document: the open volume, the common camera, the target TF, the source slots
-// of the editing workspace and the history of every TF loaded or produced. Widgets observe it
+// The studio's document: the open volume, the common camera and clipping, the target TF, the source
+// slots of the editing workspace and the history of every TF loaded or produced. Widgets observe it
 // through signals; every change of a TF that the user makes goes through the undo stack.
 #include <QImage>
 #include <QObject>
@@ -72,6 +72,13 @@ class StudioModel : public QObject {
     /// default otherwise; zoom 1.
     void resetView();
 
+    /// The crop box and planes every render of the target, the sources and the edits use (an
+    /// edit scores the clipped images). Set without undo (SetClippingCommand calls it);
+    /// `interactive`: a handle is being dragged, so the view renders at reduced resolution.
+    /// Another volume drops the clipping (it was in the old volume's millimetres).
+    [[nodiscard]] const Clipping& clipping() const { return clipping_; }
+    void setClipping(const Clipping& clipping, bool interactive = false);
+
     [[nodiscard]] const std::optional<TransferFunction>& targetTf() const { return target_; }
     /// Sets the target without undo (the undo commands call it). Adds nothing to history.
     void setTargetTf(const TransferFunction& tf);
@@ -116,6 +123,7 @@ class StudioModel : public QObject {
   signals:
     void volumeChanged();
     void cameraChanged();
+    void clippingChanged(bool interactive);
     void targetChanged();
     void sourcesChanged();          ///< a slot was added or removed
     void sourceChanged(int index);  ///< one slot's TF, mask, op, vote or image
@@ -130,6 +138,7 @@ class StudioModel : public QObject {
     QString volumePath_;
     bool loading_ = false;
     Camera camera_;
+    Clipping clipping_;
     bool presetTarget_ = false;  ///< the target is the preset applied on opening a volume
     std::optional<TransferFunction> target_;
     std::vector<SourceSlot> sources_;

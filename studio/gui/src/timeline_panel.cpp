@@ -80,6 +80,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       ruler_(new DurationRuler(this)),
       tracks_(new TrackView(timeline, studio->undoStack(), this)),
       keyCamera_(new QPushButton(tr("Key camera"), this)),
+      keyClipping_(new QPushButton(tr("Key clipping"), this)),
       frameSize_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
       distortion_(new QDoubleSpinBox(this)),
@@ -156,6 +157,7 @@ void TimelinePanel::buildLayout() {
     // tall for a 600-pixel screen.
     auto* trackButtons = new QVBoxLayout;
     trackButtons->addWidget(keyCamera_);
+    trackButtons->addWidget(keyClipping_);
     trackButtons->addStretch(1);
     auto* trackRow = new QHBoxLayout;
     trackRow->addWidget(tracks_, 1);
@@ -322,6 +324,10 @@ void TimelinePanel::connectPlayback() {
 void TimelinePanel::connectTracks() {
     keyCamera_->setToolTip(tr("Key the view's camera on the camera track at the playhead"));
     connect(keyCamera_, &QPushButton::clicked, this, &TimelinePanel::keyCamera);
+    keyClipping_->setToolTip(
+        tr("Key the studio's clipping (Edit tab, Clipping...) on the clipping track at the "
+           "playhead"));
+    connect(keyClipping_, &QPushButton::clicked, this, &TimelinePanel::keyClipping);
     connect(tracks_, &TrackView::error, studio_, &StudioModel::error);
     connect(tracks_, &TrackView::keyframeSelected, this, [this](int k) {
         if (k >= 0 && k < keys_->count()) keys_->setCurrentRow(k);
@@ -355,6 +361,12 @@ void TimelinePanel::keyCamera() {
     timeline::CameraKey key;
     key.camera = studio_->camera();
     addTrackKey(key, tr("Key camera"));
+}
+
+void TimelinePanel::keyClipping() {
+    timeline::ClippingKey key;
+    key.clipping = studio_->clipping();
+    addTrackKey(key, tr("Key clipping"));
 }
 
 TimelinePanel::~TimelinePanel() {

@@ -50,6 +50,7 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] QDoubleSpinBox* holdBox() const { return hold_; }
     [[nodiscard]] TrackView* trackView() const { return tracks_; }
     [[nodiscard]] QPushButton* keyCameraButton() const { return keyCamera_; }
+    [[nodiscard]] QPushButton* keyClippingButton() const { return keyClipping_; }
     [[nodiscard]] ViewportWidget* preview() const { return preview_; }
     /// The last merge started (its keyframes and votes).
     [[nodiscard]] const timeline::LodMerge& lastMerge() const { return lastMerge_; }
@@ -63,6 +64,8 @@ class TimelinePanel : public QWidget {
     /// Keys the studio's camera on the camera track at the playhead (replacing a key there),
     /// one undo step.
     void keyCamera();
+    /// The same for the studio's clipping on the clipping track (its keys share one shape).
+    void keyClipping();
     /// LOD: fuses the selected successive keyframes into one with the votes of the vote table,
     /// in the background.
     /// Returns false (with a message) when the selection is not a run of two or more.
@@ -107,6 +110,7 @@ class TimelinePanel : public QWidget {
     DurationRuler* ruler_;
     TrackView* tracks_;
     QPushButton* keyCamera_;
+    QPushButton* keyClipping_;
     QSpinBox* frameSize_;
     QDoubleSpinBox* fps_;
     QDoubleSpinBox* distortion_;

@@ -58,6 +58,13 @@ SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks bef
 void SetTracksCommand::undo() { timeline_->setTracks(before_); }
 void SetTracksCommand::redo() { timeline_->setTracks(after_); }
 
+SetClippingCommand::SetClippingCommand(StudioModel* model, Clipping before, Clipping after,
+                                       const QString& text)
+    : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
+
+void SetClippingCommand::undo() { model_->setClipping(before_); }
+void SetClippingCommand::redo() { model_->setClipping(after_); }
+
 SetCameraCommand::SetCameraCommand(RenderController* renders, const Camera& before,
                                    const Camera& after, const QString& text, bool zoomStep)
     : QUndoCommand(text), renders_(renders), before_(before), after_(after), zoomStep_(zoomStep) {

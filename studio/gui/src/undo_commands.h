@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "tfs/core/camera.h"
+#include "tfs/render/clipping.h"
 #include "tfs/tf/transfer_function.h"
 #include "timeline_model.h"
 
@@ -79,6 +80,18 @@ class SetTracksCommand : public QUndoCommand {
   private:
     TimelineModel* timeline_;
     timeline::Tracks before_, after_;
+};
+
+/// A change of the studio's clipping: a field of the clipping panel or a whole handle drag.
+class SetClippingCommand : public QUndoCommand {
+  public:
+    SetClippingCommand(StudioModel* model, Clipping before, Clipping after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    StudioModel* model_;
+    Clipping before_, after_;
 };
 
 /// A camera move: a whole drag, a view button, the best viewpoint. Wheel steps in quick

@@ -1,0 +1,165 @@
+// The studio's clipping as a user meets it: a half-space set in the clipping panel cuts the
+// target view and the source images at the plane (and the edit request carries it), undo
+// brings the whole volume back, and the clipping keyed on the timeline is saved in the project.
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "clipping_panel.h"
+#include "edit_workspace.h"
+#include "gui_test_support.h"
+#include "tfs/tf/tf_io.h"
+#include "timeline_model.h"
+#include "track_view.h"
+
+using namespace tfs;
+using namespace tfs::gui;
+using namespace tfs::gui::testing;
+
+namespace {
+
+struct Lit {
+    int left = 0, right = 0;  ///< lit pixels left and right of the centre column (2 px margin)
+};
+
+Lit litHalves(const QImage& image) {
+    Lit lit;
+    const int w = image.width();
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < w; ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::max({qRed(p), qGreen(p), qBlue(p)}) <= 10) continue;
+            if (x < w / 2 - 2) ++lit.left;
+            if (x > w / 2 + 1) ++lit.right;
+        }
+    return lit;
+}
+
+}  // namespace
+
+class ClippingTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void aHalfSpaceThroughTheCentreCutsTheViewInHalf();
+    void sourcesAndEditsAreClippedToo();
+    void keyedClippingIsSavedAndReloaded();
+    void cleanupTestCase();
+
+  private:
+    /// Plane 1 through the volume centre with the camera's right axis as its normal (the right
+    /// half of the image stays), set through the panel's fields.
+    void keepRightHalf();
+    QImage shownImage();
+
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir scratch_;
+};
+
+void ClippingTest::initTestCase() {
+    isolate("tfstudio-clipping-tests");
+    QVERIFY(scratch_.isValid());
+    window_ = windowOnSampleVolume();
+    QVERIFY(window_);
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
+}
+
+QImage ClippingTest::shownImage() {
+    if (!rendersIdle(*window_)) return {};
+    return window_->renders()->viewportImage();
+}
+
+void ClippingTest::keepRightHalf() {
+    ClippingPanel* panel = window_->editWorkspace()->clippingPanel();
+    const Volume& v = window_->model()->volume()->volume();
+    const auto e = v.extent();
+    const std::array<double, 3> centre{v.origin[0] + e[0] / 2, v.origin[1] + e[1] / 2,
+                                       v.origin[2] + e[2] / 2};
+    const CameraFrame f = makeFrame(window_->model()->camera(), centre, v.boundingRadius());
+    panel->planeToggle(0)->setChecked(true);
+    for (int k = 0; k < 3; ++k) panel->planeBox(0, k)->setValue(f.right[k]);
+    panel->planeBox(0, 3)->setValue(f.right[0] * centre[0] + f.right[1] * centre[1] +
+                                    f.right[2] * centre[2]);
+}
+
+void ClippingTest::aHalfSpaceThroughTheCentreCutsTheViewInHalf() {
+    const Lit whole = litHalves(shownImage());
+    QVERIFY(whole.left > 1000 && whole.right > 1000);
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    keepRightHalf();
+    QVERIFY2(window_->editWorkspace()->clippingPanel()->problemLabel()->text().isEmpty(),
+             qPrintable(window_->editWorkspace()->clippingPanel()->problemLabel()->text()));
+    QCOMPARE(int(window_->model()->clipping().planes.size()), 1);
+    const Lit cut = litHalves(shownImage());
+    // Nothing is left of the plane; right of it every ray is whole (the normal rounds to the
+    // panel's 3 decimals: a pixel's tolerance at the edge).
+    QCOMPARE(cut.left, 0);
+    QVERIFY2(std::abs(cut.right - whole.right) <= whole.right / 100,
+             qPrintable(QString("%1 vs %2").arg(cut.right).arg(whole.right)));
+    // Undo steps back through the fields (toggle, normal, d) to the whole volume.
+    QVERIFY(undo->index() > steps);
+    while (undo->index() > steps) undo->undo();
+    QVERIFY(!window_->model()->clipping().active());
+    QVERIFY(!window_->editWorkspace()->clippingPanel()->planeToggle(0)->isChecked());
+    const Lit back = litHalves(shownImage());
+    QCOMPARE(back.left, whole.left);
+}
+
+void ClippingTest::sourcesAndEditsAreClippedToo() {
+    StudioModel* model = window_->model();
+    model->addSource(loadTransferFunction(samplePath("tf/ct-bone.json").toStdString()), "bone");
+    QVERIFY(rendersIdle(*window_));
+    const int slot = int(model->sources().size()) - 1;
+    keepRightHalf();
+    QVERIFY(rendersIdle(*window_));
+    const auto& image = model->sources()[slot].image;
+    QVERIFY(image);
+    int litLeft = 0;
+    for (int y = 0; y < image->height; ++y)
+        for (int x = 0; x < image->width / 2 - 2; ++x) {
+            const std::uint8_t* p = image->pixel(x, y);
+            if (std::max({p[0], p[1], p[2]}) > 10) ++litLeft;
+        }
+    QCOMPARE(litLeft, 0);
+    model->setSourceMask(slot, Mask(image->width, image->height, 255));
+    const EditRequest request = model->buildRequest();
+    QCOMPARE(int(request.render.clipping.planes.size()), 1);
+    QCOMPARE(request.render.clipping.planes[0].d, model->clipping().planes[0].d);
+    window_->editWorkspace()->clippingPanel()->planeToggle(0)->setChecked(false);
+    QVERIFY(!model->clipping().active());
+}
+
+void ClippingTest::keyedClippingIsSavedAndReloaded() {
+    TimelineModel* timeline = window_->timeline();
+    TimelinePanel* panel = window_->timelinePanel();
+    window_->tabs()->setCurrentWidget(panel);
+    while (!timeline->keyframes().empty()) timeline->removeKeyframe(0);
+    timeline->setFps(10);
+    for (const char* name : {"tf/ct-skin.json", "tf/ct-bone.json"})
+        timeline->addKeyframe(loadTransferFunction(samplePath(name).toStdString()), name);
+    keepRightHalf();
+    const Clipping keyed = window_->model()->clipping();
+    panel->trackView()->setPlayhead(0.5);
+    panel->keyClippingButton()->click();
+    QCOMPARE(int(timeline->tracks().clipping.size()), 1);
+    const QString path = scratch_.filePath("clipped.json");
+    QVERIFY(window_->saveProject(path));
+    timeline->setTracks({});
+    QVERIFY(window_->openProject(path));
+    const auto& read = timeline->tracks().clipping;
+    QCOMPARE(int(read.size()), 1);
+    QCOMPARE(read[0].time, 0.5);
+    QCOMPARE(int(read[0].clipping.planes.size()), 1);
+    for (int k = 0; k < 3; ++k)
+        QVERIFY(std::abs(read[0].clipping.planes[0].normal[k] - keyed.planes[0].normal[k]) < 1e-9);
+    QVERIFY(std::abs(read[0].clipping.planes[0].d - keyed.planes[0].d) < 1e-9);
+}
+
+void ClippingTest::cleanupTestCase() { window_.reset(); }
+
+QTEST_MAIN(ClippingTest)
+#include "clipping_test.moc"
