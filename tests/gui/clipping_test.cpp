@@ -8,12 +8,15 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "clip_handles.h"
 #include "clipping_panel.h"
 #include "edit_workspace.h"
 #include "gui_test_support.h"
+#include "tfs/render/annotations.h"
 #include "tfs/tf/tf_io.h"
 #include "timeline_model.h"
 #include "track_view.h"
+#include "viewport_widget.h"
 
 using namespace tfs;
 using namespace tfs::gui;
@@ -47,6 +50,9 @@ class ClippingTest : public QObject {
     void aHalfSpaceThroughTheCentreCutsTheViewInHalf();
     void sourcesAndEditsAreClippedToo();
     void keyedClippingIsSavedAndReloaded();
+    void draggingACropFaceMovesThatBound();
+    void draggingAPlaneHandleMovesThePlane();
+    void offTheHandlesTheViewStillTurns();
     void cleanupTestCase();
 
   private:
@@ -54,6 +60,11 @@ class ClippingTest : public QObject {
     /// half of the image stays), set through the panel's fields.
     void keepRightHalf();
     QImage shownImage();
+    /// The Edit tab at the default camera (looking down -z, +y up: x runs to the right on
+    /// screen) with the handles on; returns the millimetres one screen pixel spans.
+    double showHandles();
+    /// A left drag on the handle layer from `from` by `by` pixels.
+    void dragHandle(QPointF from, QPoint by);
 
     std::unique_ptr<MainWindow> window_;
     QTemporaryDir scratch_;
@@ -157,6 +168,89 @@ void ClippingTest::keyedClippingIsSavedAndReloaded() {
     for (int k = 0; k < 3; ++k)
         QVERIFY(std::abs(read[0].clipping.planes[0].normal[k] - keyed.planes[0].normal[k]) < 1e-9);
     QVERIFY(std::abs(read[0].clipping.planes[0].d - keyed.planes[0].d) < 1e-9);
+}
+
+double ClippingTest::showHandles() {
+    window_->tabs()->setCurrentWidget(window_->editWorkspace());
+    window_->renders()->setCamera(Camera{}, false);
+    auto* toggle = window_->editWorkspace()->findChild<QCheckBox*>("clip-handles");
+    if (!toggle) return 0;
+    toggle->setChecked(true);
+    ViewportWidget* view = window_->editWorkspace()->viewport();
+    if (!rendersIdle(*window_) || !window_->editWorkspace()->clipHandles()->isVisible()) return 0;
+    return millimetresPerPixel(window_->model()->volume()->volume(), view->camera(),
+                               view->imageRect().height());
+}
+
+void ClippingTest::dragHandle(QPointF from, QPoint by) {
+    ClipHandles* handles = window_->editWorkspace()->clipHandles();
+    const QPoint start = from.toPoint();
+    QTest::mousePress(handles, Qt::LeftButton, {}, start);
+    QTest::mouseMove(handles, start + by / 2);
+    QTest::mouseMove(handles, start + by);
+    QTest::mouseRelease(handles, Qt::LeftButton, {}, start + by);
+}
+
+void ClippingTest::draggingACropFaceMovesThatBound() {
+    window_->editWorkspace()->clippingPanel()->boxToggle()->setChecked(true);  // the volume's box
+    const double mmpp = showHandles();
+    QVERIFY(mmpp > 0);
+    StudioModel* model = window_->model();
+    QVERIFY(model->clipping().box);
+    const auto before = model->clipping().box->bounds;
+    ClipHandles* handles = window_->editWorkspace()->clipHandles();
+    const auto x1 = handles->handlePoint(1);  // face 2 * axis + side: the high x face
+    QVERIFY(x1);
+    QUndoStack* undo = model->undoStack();
+    const int steps = undo->index();
+    dragHandle(*x1, QPoint(-40, 0));
+    QCOMPARE(undo->index(), steps + 1);
+    const auto after = model->clipping().box->bounds;
+    // 40 pixels to the left are 40 pixels' worth of mm off x1 (by the annotations' scale, not
+    // the handles' own projection); the other bounds stay.
+    QVERIFY2(std::abs(after[1] - (before[1] - 40 * mmpp)) <= 0.5 * mmpp,
+             qPrintable(QString("%1 -> %2, %3 mm/px").arg(before[1]).arg(after[1]).arg(mmpp)));
+    for (int i : {0, 2, 3, 4, 5}) QCOMPARE(after[i], before[i]);
+    undo->undo();
+    QCOMPARE(model->clipping().box->bounds[1], before[1]);
+    model->setClipping({});
+}
+
+void ClippingTest::draggingAPlaneHandleMovesThePlane() {
+    StudioModel* model = window_->model();
+    const Volume& v = model->volume()->volume();
+    Clipping c;
+    const double centre = v.origin[1] + v.extent()[1] / 2;
+    c.planes.push_back({{0, 1, 0}, centre});  // keeps the upper half on screen
+    model->setClipping(c);
+    const double mmpp = showHandles();
+    QVERIFY(mmpp > 0);
+    const auto at = window_->editWorkspace()->clipHandles()->handlePoint(0);
+    QVERIFY(at);
+    dragHandle(*at, QPoint(0, -30));  // up the screen: +y
+    QVERIFY2(std::abs(model->clipping().planes[0].d - (centre + 30 * mmpp)) <= 0.5 * mmpp,
+             qPrintable(QString::number(model->clipping().planes[0].d - centre)));
+    QCOMPARE(model->clipping().planes[0].normal, c.planes[0].normal);
+    model->setClipping({});
+}
+
+void ClippingTest::offTheHandlesTheViewStillTurns() {
+    StudioModel* model = window_->model();
+    Clipping c;
+    c.planes.push_back({{0, 1, 0}, 0});
+    model->setClipping(c);
+    QVERIFY(showHandles() > 0);
+    ClipHandles* handles = window_->editWorkspace()->clipHandles();
+    ViewportWidget* view = window_->editWorkspace()->viewport();
+    const QPoint corner = view->imageRect().topLeft() + QPoint(10, 10);
+    const Camera before = model->camera();
+    QTest::mousePress(handles, Qt::LeftButton, {}, corner);  // no handle here: the view's
+    QTest::mouseMove(view, corner + QPoint(60, 0));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, corner + QPoint(60, 0));
+    QVERIFY(!(model->camera() == before));
+    QVERIFY(sameClipping(model->clipping(), c));
+    model->setClipping({});
+    window_->renders()->setCamera(Camera{}, false);
 }
 
 void ClippingTest::cleanupTestCase() { window_.reset(); }

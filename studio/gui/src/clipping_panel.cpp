@@ -8,6 +8,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "clip_geometry.h"
 #include "studio_model.h"
 #include "undo_commands.h"
 
@@ -21,19 +22,6 @@ QDoubleSpinBox* field(QWidget* parent, double range, int decimals) {
     // One undo step per value typed, not per digit.
     box->setKeyboardTracking(false);
     return box;
-}
-
-bool samePlanes(const std::vector<ClipPlane>& a, const std::vector<ClipPlane>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].normal != b[i].normal || a[i].d != b[i].d) return false;
-    return true;
-}
-
-bool same(const Clipping& a, const Clipping& b) {
-    const bool boxes =
-        a.box.has_value() == b.box.has_value() && (!a.box || a.box->bounds == b.box->bounds);
-    return boxes && a.cap == b.cap && samePlanes(a.planes, b.planes);
 }
 
 }  // namespace
@@ -77,6 +65,7 @@ ClippingPanel::ClippingPanel(StudioModel* model, QWidget* parent)
     layout->addWidget(problem_);
 
     connect(boxOn_, &QCheckBox::toggled, this, [this](bool on) {
+        for (QDoubleSpinBox* b : bounds_) b->setEnabled(on);
         if (on && !showing_) seedBox();
         apply();
     });
@@ -84,6 +73,7 @@ ClippingPanel::ClippingPanel(StudioModel* model, QWidget* parent)
         connect(b, &QDoubleSpinBox::valueChanged, this, [this] { apply(); });
     for (int i = 0; i < kMaxClipPlanes; ++i) {
         connect(planeOn_[i], &QCheckBox::toggled, this, [this, i](bool on) {
+            for (QDoubleSpinBox* b : plane_[i]) b->setEnabled(on);
             if (on && !showing_) seedPlane(i);
             apply();
         });
@@ -93,6 +83,9 @@ ClippingPanel::ClippingPanel(StudioModel* model, QWidget* parent)
     connect(cap_, &QCheckBox::toggled, this, [this] { apply(); });
     connect(model_, &StudioModel::clippingChanged, this, &ClippingPanel::showClipping);
     connect(model_, &StudioModel::volumeChanged, this, &ClippingPanel::showClipping);
+    for (QDoubleSpinBox* b : bounds_) b->setEnabled(false);
+    for (auto& row : plane_)
+        for (QDoubleSpinBox* b : row) b->setEnabled(false);
     showClipping();
 }
 
@@ -144,7 +137,7 @@ void ClippingPanel::apply() {
         return;
     }
     problem_->clear();
-    if (same(after, model_->clipping())) return;
+    if (sameClipping(after, model_->clipping())) return;
     model_->undoStack()->push(
         new SetClippingCommand(model_, model_->clipping(), after, tr("Change clipping")));
 }

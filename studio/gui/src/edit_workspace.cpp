@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 #include <map>
 
+#include "clip_handles.h"
 #include "clipping_panel.h"
 #include "edit_runner.h"
 #include "file_folders.h"
@@ -46,7 +47,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
       history_(new QListWidget(this)),
       size_(new QSpinBox(this)),
       generations_(new QSpinBox(this)),
-      clipping_(new ClippingPanel(model, this)) {
+      clipping_(new ClippingPanel(model, this)),
+      handles_(new ClipHandles(viewport_, model)) {
     auto* slotsHost = new QWidget(this);
     slotsLayout_ = new QHBoxLayout(slotsHost);
     slotsLayout_->setContentsMargins(0, 0, 0, 0);
@@ -126,13 +128,15 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     });
     auto* overlay = new QHBoxLayout;
     overlay->addWidget(letters);
-    overlay->addWidget(clip);
+    overlay->addWidget(handles_->makeToggle(this));
     overlay->addStretch(1);
     settings->insertRow(1, tr("Overlay"), overlay);
 
     views->addStretch(1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(bestView);
+    // Here rather than in the overlay row: that row would set the tab's least width.
+    buttons->addWidget(clip);
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
     auto* targetBox = new QWidget(this);

@@ -16,6 +16,7 @@ class QSpinBox;
 
 namespace tfs::gui {
 
+class ClipHandles;
 class ClippingPanel;
 class EditRunner;
 class RenderController;
@@ -41,6 +42,7 @@ class EditWorkspace : public QWidget {
     [[nodiscard]] EditRunner* runner() const { return runner_; }
     [[nodiscard]] const QImage& previewImage() const { return preview_; }
     [[nodiscard]] ClippingPanel* clippingPanel() const { return clipping_; }
+    [[nodiscard]] ClipHandles* clipHandles() const { return handles_; }
 
   public slots:
     void runEdit();
@@ -75,6 +77,7 @@ class EditWorkspace : public QWidget {
     QSpinBox* generations_;
     QImage preview_;
     ClippingPanel* clipping_;
+    ClipHandles* handles_;
     std::vector<EditOp> runningOps_;              ///< names the undo step and history item
     int runningGenerations_ = 0;                  ///< the generations asked for
     std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot

@@ -73,7 +73,8 @@ void TrackView::select(int row, int index) {
     update();
 }
 
-double TrackView::span() const { return std::max(timeline_->end(), 1e-3); }
+// An empty timeline still shows a readable second.
+double TrackView::span() const { return timeline_->end() > 1e-6 ? timeline_->end() : 1.0; }
 
 double TrackView::xOf(double seconds) const {
     const double w = std::max(1.0, width() - kLabelWidth - kRight);

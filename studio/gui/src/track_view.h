@@ -57,7 +57,7 @@ class TrackView : public QWidget {
     void keyPressEvent(QKeyEvent* event) override;
 
   private:
-    [[nodiscard]] double span() const;  ///< seconds the axis shows (the end, at least a bit)
+    [[nodiscard]] double span() const;  ///< seconds the axis shows: the end, 1 s without one
     [[nodiscard]] QRectF rowRect(int row) const;
     [[nodiscard]] int count(int row) const;
     [[nodiscard]] double time(int row, int index) const;
