@@ -3,6 +3,7 @@
 // keyed tracks saved in the project file and read back.
 #include <QListWidget>
 #include <QPushButton>
+#include <QSlider>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -12,6 +13,8 @@
 #include "tfs/timeline/project.h"
 #include "timeline_model.h"
 #include "track_view.h"
+#include "tween_runner.h"
+#include "viewport_widget.h"
 
 using namespace tfs;
 using namespace tfs::gui;
@@ -29,6 +32,7 @@ class TracksTest : public QObject {
     void deleteIsOneUndoStep();
     void clickingATfKeySelectsItsKeyframe();
     void keyedTracksAreSavedAndReloaded();
+    void scrubbingShowsTheTracksAtFullResolution();
     void cleanupTestCase();
 
   private:
@@ -219,6 +223,30 @@ void TracksTest::keyedTracksAreSavedAndReloaded() {
     QCOMPARE(read.clipping[1].time, 0.9);
     QCOMPARE(read.clipping[1].clipping.planes[0].d, 110.0);
     QVERIFY(read.clipping[1].clipping.cap);
+}
+
+void TracksTest::scrubbingShowsTheTracksAtFullResolution() {
+    keyTwoCameras();
+    TimelinePanel* panel = window_->timelinePanel();
+    timeline_->setFrameSize(48);
+    panel->generate();
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    const auto& frames = timeline_->frames();
+    QCOMPARE(int(frames.size()), 11);
+    // The frames follow the camera track (azimuth 0 until 0.2 s, 40 from 0.8 s) ...
+    QCOMPARE(frames.front().camera.azimuth, 0.0);
+    QCOMPARE(frames.back().camera.azimuth, 40.0);
+    QVERIFY(frames[5].camera.azimuth > 0 && frames[5].camera.azimuth < 40);
+    // ... and the scrubber shows each cached frame as it is, at the frame size.
+    panel->scrubber()->setValue(5);
+    QCOMPARE(panel->preview()->image().size(), QSize(48, 48));
+    QCOMPARE(panel->preview()->image(), timeline_->frameImages()[5]);
+    QCOMPARE(view_->playhead(), frames[5].time);
+    // A click on the time axis scrubs to the frame nearest that time.
+    const QPoint at(int(std::lround(view_->xOf(frames[8].time))), 2);
+    QTest::mouseClick(view_, Qt::LeftButton, {}, at);
+    QCOMPARE(panel->scrubber()->value(), 8);
+    timeline_->setFrames({});
 }
 
 void TracksTest::cleanupTestCase() { window_.reset(); }
