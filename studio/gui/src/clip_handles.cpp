@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QUndoStack>
+#include <cmath>
 
 #include "studio_model.h"
 #include "undo_commands.h"

@@ -125,21 +125,20 @@ void TimelineModel::setTracks(const timeline::Tracks& tracks) {
     emit tracksChanged();
 }
 
-std::vector<double> TimelineModel::keyTimes() const {
+timeline::Animation TimelineModel::timing() const {
+    // The times need only the rate, the frames and the holds: no copies of the TFs (the track
+    // view asks at every paint).
     timeline::Animation a;
     a.fps = fps_;
-    a.keyframes = keys_;
     a.segments = segments_;
-    return timeline::keyTimes(a);
+    a.keyframes.resize(keys_.size());
+    for (std::size_t k = 0; k < keys_.size(); ++k) a.keyframes[k].hold = keys_[k].hold;
+    return a;
 }
 
-double TimelineModel::end() const {
-    timeline::Animation a;
-    a.fps = fps_;
-    a.keyframes = keys_;
-    a.segments = segments_;
-    return timeline::animationEnd(a);
-}
+std::vector<double> TimelineModel::keyTimes() const { return timeline::keyTimes(timing()); }
+
+double TimelineModel::end() const { return timeline::animationEnd(timing()); }
 
 timeline::SequenceOptions TimelineModel::tweenOptions(const StudioModel& studio) {
     timeline::SequenceOptions options;

@@ -97,6 +97,8 @@ class TimelineModel : public QObject {
 
   private:
     void bump();
+    /// An animation with only what the key times depend on (rate, segments, holds).
+    [[nodiscard]] timeline::Animation timing() const;
 
     std::vector<timeline::Keyframe> keys_;
     std::vector<timeline::Segment> segments_;
