@@ -119,6 +119,27 @@ void TimelineModel::setFisheye(int focus, double distortion) {
     emit durationsChanged();
 }
 
+void TimelineModel::setTracks(const timeline::Tracks& tracks) {
+    tracks_ = tracks;
+    bump();
+    emit tracksChanged();
+}
+
+timeline::Animation TimelineModel::timing() const {
+    // The times need only the rate, the frames and the holds: no copies of the TFs (the track
+    // view asks at every paint).
+    timeline::Animation a;
+    a.fps = fps_;
+    a.segments = segments_;
+    a.keyframes.resize(keys_.size());
+    for (std::size_t k = 0; k < keys_.size(); ++k) a.keyframes[k].hold = keys_[k].hold;
+    return a;
+}
+
+std::vector<double> TimelineModel::keyTimes() const { return timeline::keyTimes(timing()); }
+
+double TimelineModel::end() const { return timeline::animationEnd(timing()); }
+
 timeline::SequenceOptions TimelineModel::tweenOptions(const StudioModel& studio) {
     timeline::SequenceOptions options;
     const EditSettings& edit = studio.editSettings();
@@ -169,6 +190,7 @@ void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     emit keyframesChanged();
     emit settingsChanged();
     emit durationsChanged();
+    emit tracksChanged();
 }
 
 std::vector<double> TimelineModel::displayDurations() const {

@@ -1,11 +1,13 @@
 #pragma once
 // Undoable changes of the document: the target TF (edits, TF editor, history), a source TF,
-// a keyframe's hold (retiming on the timeline), the removal of a keyframe and camera moves.
+// a keyframe's hold (retiming on the timeline), the removal of a keyframe, the tracks and camera
+// moves.
 #include <QElapsedTimer>
 #include <QUndoCommand>
 #include <optional>
 
 #include "tfs/core/camera.h"
+#include "tfs/render/clipping.h"
 #include "tfs/tf/transfer_function.h"
 #include "timeline_model.h"
 
@@ -64,6 +66,32 @@ class RemoveKeyframeCommand : public QUndoCommand {
     TimelineModel* timeline_;
     int keyframe_;
     RemovedKeyframe removed_;
+};
+
+/// A change of the camera, clipping or caption tracks (a key moved, added, pasted or deleted):
+/// both states whole, the tracks are a few keys.
+class SetTracksCommand : public QUndoCommand {
+  public:
+    SetTracksCommand(TimelineModel* timeline, timeline::Tracks before, timeline::Tracks after,
+                     const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    timeline::Tracks before_, after_;
+};
+
+/// A change of the studio's clipping: a field of the clipping panel or a whole handle drag.
+class SetClippingCommand : public QUndoCommand {
+  public:
+    SetClippingCommand(StudioModel* model, Clipping before, Clipping after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    StudioModel* model_;
+    Clipping before_, after_;
 };
 
 /// A camera move: a whole drag, a view button, the best viewpoint. Wheel steps in quick
