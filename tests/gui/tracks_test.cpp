@@ -2,16 +2,21 @@
 // time (never onto or past a neighbour), copied, pasted and deleted, each one undo step, and the
 // keyed tracks saved in the project file and read back.
 #include <QListWidget>
+#include <QMenu>
 #include <QPushButton>
 #include <QSlider>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 
 #include "gui_test_support.h"
 #include "message_bar.h"
+#include "tfs/core/camera.h"
+#include "tfs/core/views.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/project.h"
 #include "timeline_model.h"
+#include "timeline_panel.h"
 #include "track_view.h"
 #include "tween_runner.h"
 #include "viewport_widget.h"
@@ -33,6 +38,8 @@ class TracksTest : public QObject {
     void clickingATfKeySelectsItsKeyframe();
     void keyedTracksAreSavedAndReloaded();
     void scrubbingShowsTheTracksAtFullResolution();
+    void turntableIsOneAction();
+    void orbitToAViewReplacesTheKeysInItsWay();
     void cleanupTestCase();
 
   private:
@@ -247,6 +254,64 @@ void TracksTest::scrubbingShowsTheTracksAtFullResolution() {
     QTest::mouseClick(view_, Qt::LeftButton, {}, at);
     QCOMPARE(panel->scrubber()->value(), 8);
     timeline_->setFrames({});
+}
+
+void TracksTest::turntableIsOneAction() {
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    Camera start;
+    start.azimuth = 10;
+    window_->renders()->setCamera(start, false);
+    view_->setPlayhead(0.25);
+    QMenu* moves = window_->timelinePanel()->cameraMoveButton()->menu();
+    QVERIFY(moves);
+    moves->actions()[0]->trigger();  // Turntable 360
+    QCOMPARE(undo->index(), steps + 1);
+    const auto& keys = timeline_->tracks().camera;
+    QCOMPARE(int(keys.size()), 2);
+    QCOMPARE(keys[0].time, 0.25);
+    QCOMPARE(keys[1].time, timeline_->end());
+    QCOMPARE(keys[0].camera.azimuth, 10.0);
+    QVERIFY(keys[0].turntable.has_value());
+    const auto up = superiorAxis(window_->model()->volume()->volume());
+    for (int q = 0; q < 3; ++q) QCOMPARE(keys[0].turntable->axis[q], up[q]);
+    QCOMPARE(keys[0].turntable->degrees, 360.0);
+    // Half way through, the head has turned half way round its superior axis.
+    const Camera half = timeline::cameraAt(keys, 0.625);
+    const Camera expected = timeline::rotateCamera(keys[0].camera, up, 180.0);
+    const auto dirOf = [](const Camera& c) { return makeFrame(c, {0, 0, 0}, 1.0).direction; };
+    for (int q = 0; q < 3; ++q) QVERIFY(std::abs(dirOf(half)[q] - dirOf(expected)[q]) < 1e-3);
+    undo->undo();
+    QVERIFY(timeline_->tracks().camera.empty());
+    // No time left after the playhead: refused, nothing keyed.
+    view_->setPlayhead(timeline_->end());
+    moves->actions()[0]->trigger();
+    QVERIFY(timeline_->tracks().camera.empty());
+    QVERIFY(window_->messageBar()->text().contains("no time left"));
+}
+
+void TracksTest::orbitToAViewReplacesTheKeysInItsWay() {
+    view_->setPlayhead(0.5);
+    window_->timelinePanel()->keyCameraButton()->click();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 1);
+    view_->setPlayhead(0.25);
+    QMenu* moves = window_->timelinePanel()->cameraMoveButton()->menu();
+    QAction* left = nullptr;
+    for (QAction* a : moves->actions())
+        if (a->text() == "Orbit to left") left = a;
+    QVERIFY(left);
+    left->trigger();
+    const auto& keys = timeline_->tracks().camera;
+    QCOMPARE(int(keys.size()), 2);  // the key at 0.5 s gave way
+    QCOMPARE(keys[0].time, 0.25);
+    QCOMPARE(keys[1].time, timeline_->end());
+    const Volume& volume = window_->model()->volume()->volume();
+    const Camera want = viewCamera(volume, NamedView::Left, window_->model()->camera());
+    QCOMPARE(keys[1].camera.azimuth, want.azimuth);
+    QCOMPARE(keys[1].camera.elevation, want.elevation);
+    window_->model()->undoStack()->undo();
+    QCOMPARE(int(timeline_->tracks().camera.size()), 1);
+    QCOMPARE(timeline_->tracks().camera[0].time, 0.5);
 }
 
 void TracksTest::cleanupTestCase() { window_.reset(); }

@@ -6,6 +6,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -14,6 +15,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <optional>
 
 #include "async_renderer.h"
+#include "camera_moves.h"
 #include "duration_ruler.h"
 #include "segment_table.h"
 #include "studio_model.h"
@@ -81,6 +84,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       tracks_(new TrackView(timeline, studio->undoStack(), this)),
       keyCamera_(new QPushButton(tr("Key camera"), this)),
       keyClipping_(new QPushButton(tr("Key clipping"), this)),
+      cameraMove_(new QToolButton(this)),
       frameSize_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
       distortion_(new QDoubleSpinBox(this)),
@@ -158,6 +162,7 @@ void TimelinePanel::buildLayout() {
     auto* trackButtons = new QVBoxLayout;
     trackButtons->addWidget(keyCamera_);
     trackButtons->addWidget(keyClipping_);
+    trackButtons->addWidget(cameraMove_);
     trackButtons->addStretch(1);
     auto* trackRow = new QHBoxLayout;
     trackRow->addWidget(tracks_, 1);
@@ -328,6 +333,21 @@ void TimelinePanel::connectTracks() {
         tr("Key the studio's clipping (Edit tab, Clipping...) on the clipping track at the "
            "playhead"));
     connect(keyClipping_, &QPushButton::clicked, this, &TimelinePanel::keyClipping);
+    cameraMove_->setText(tr("Camera move"));
+    cameraMove_->setToolTip(
+        tr("A turntable or an orbit to a standard view, from the playhead to "
+           "the end, on the camera track"));
+    cameraMove_->setPopupMode(QToolButton::InstantPopup);
+    cameraMove_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    auto* moves = new QMenu(cameraMove_);
+    connect(moves->addAction(tr("Turntable 360\u00b0")), &QAction::triggered, this,
+            &TimelinePanel::addTurntable);
+    moves->addSeparator();
+    for (const NamedView v : {NamedView::Anterior, NamedView::Posterior, NamedView::Left,
+                              NamedView::Right, NamedView::Superior, NamedView::Inferior})
+        connect(moves->addAction(tr("Orbit to %1").arg(toString(v))), &QAction::triggered, this,
+                [this, v] { addOrbitTo(v); });
+    cameraMove_->setMenu(moves);
     connect(tracks_, &TrackView::error, studio_, &StudioModel::error);
     connect(tracks_, &TrackView::keyframeSelected, this, [this](int k) {
         if (k >= 0 && k < keys_->count()) keys_->setCurrentRow(k);
@@ -367,6 +387,34 @@ void TimelinePanel::keyClipping() {
     timeline::ClippingKey key;
     key.clipping = studio_->clipping();
     addTrackKey(key, tr("Key clipping"));
+}
+
+void TimelinePanel::addTurntable() {
+    if (!studio_->volume()) return;
+    timeline::Tracks after = timeline_->tracks();
+    std::string why;
+    const double t0 = tracks_->playhead(), t1 = timeline_->end();
+    if (!gui::addTurntable(after, studio_->camera(), superiorAxis(studio_->volume()->volume()), t0,
+                           t1, why))
+        return emit studio_->error(tr("Turntable: %1").arg(QString::fromStdString(why)));
+    studio_->undoStack()->push(
+        new SetTracksCommand(timeline_, timeline_->tracks(), after,
+                             tr("Turntable %1-%2 s").arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2)));
+}
+
+void TimelinePanel::addOrbitTo(NamedView view) {
+    if (!studio_->volume()) return;
+    timeline::Tracks after = timeline_->tracks();
+    std::string why;
+    const double t0 = tracks_->playhead(), t1 = timeline_->end();
+    const Camera from = studio_->camera();
+    Camera to = viewCamera(studio_->volume()->volume(), view, from);
+    to.panX = to.panY = 0.0;  // a standard view is centred, as the view buttons show it
+    if (!addOrbit(after, from, to, t0, t1, why))
+        return emit studio_->error(tr("Orbit: %1").arg(QString::fromStdString(why)));
+    studio_->undoStack()->push(new SetTracksCommand(
+        timeline_, timeline_->tracks(), after,
+        tr("Orbit to %1 %2-%3 s").arg(toString(view)).arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2)));
 }
 
 TimelinePanel::~TimelinePanel() {

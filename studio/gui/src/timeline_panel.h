@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "tfs/core/views.h"
 #include "tfs/timeline/tween.h"
 #include "track_edit.h"
 
@@ -16,6 +17,7 @@ class QPushButton;
 class QSlider;
 class QSpinBox;
 class QTimer;
+class QToolButton;
 
 namespace tfs::gui {
 
@@ -51,6 +53,8 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] TrackView* trackView() const { return tracks_; }
     [[nodiscard]] QPushButton* keyCameraButton() const { return keyCamera_; }
     [[nodiscard]] QPushButton* keyClippingButton() const { return keyClipping_; }
+    /// Ready-made camera moves (camera_moves.h): a menu of a turntable and orbits to views.
+    [[nodiscard]] QToolButton* cameraMoveButton() const { return cameraMove_; }
     [[nodiscard]] ViewportWidget* preview() const { return preview_; }
     /// The last merge started (its keyframes and votes).
     [[nodiscard]] const timeline::LodMerge& lastMerge() const { return lastMerge_; }
@@ -66,6 +70,11 @@ class TimelinePanel : public QWidget {
     void keyCamera();
     /// The same for the studio's clipping on the clipping track (its keys share one shape).
     void keyClipping();
+    /// A 360-degree turntable about the volume's superior axis from the view's camera, from the
+    /// playhead to the end: one undo step (the camera keys in between give way).
+    void addTurntable();
+    /// An eased orbit from the view's camera at the playhead to `view` at the end: one undo step.
+    void addOrbitTo(NamedView view);
     /// LOD: fuses the selected successive keyframes into one with the votes of the vote table,
     /// in the background.
     /// Returns false (with a message) when the selection is not a run of two or more.
@@ -111,6 +120,7 @@ class TimelinePanel : public QWidget {
     TrackView* tracks_;
     QPushButton* keyCamera_;
     QPushButton* keyClipping_;
+    QToolButton* cameraMove_;
     QSpinBox* frameSize_;
     QDoubleSpinBox* fps_;
     QDoubleSpinBox* distortion_;
