@@ -1,6 +1,7 @@
 // The editing workspace's settings as a user meets them: a new edit size keeps the selections
 // (scaled, and the next edit runs), and a search the stall rule ends early says so, with a
-// progress bar that ends at the generations it ran.
+// progress bar that ends at the generations it ran. The source images and the search's preview
+// are drawn at the size they are shown at, while the selection stays in edit-size pixels.
 #include <QLabel>
 #include <QProgressBar>
 #include <QSpinBox>
@@ -10,7 +11,11 @@
 #include "edit_workspace.h"
 #include "gui_test_support.h"
 #include "message_bar.h"
+#include "render_controller.h"
+#include "selection_canvas.h"
+#include "source_slot_widget.h"
 #include "tfs/core/mask_ops.h"
+#include "viewport_widget.h"
 
 using namespace tfs;
 using namespace tfs::gui;
@@ -23,6 +28,8 @@ class EditTest : public QObject {
     void changingTheEditSizeKeepsTheSelections();
     void earlyConvergenceIsExplained();
     void aSearchToItsLimitSaysSo();
+    void sourcesAreSharpAndSelectedAtTheEditSize();
+    void searchPreviewIsRenderedAtTheViewportSize();
     void cleanupTestCase();
 
   private:
@@ -126,6 +133,83 @@ void EditTest::aSearchToItsLimitSaysSo() {
     QCOMPARE(edit->progressBar()->maximum(), 3);
     QCOMPARE(edit->progressBar()->value(), 3);
     QVERIFY(!edit->progressBar()->text().contains("converged"));
+}
+
+void EditTest::sourcesAreSharpAndSelectedAtTheEditSize() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    window_->resize(1600, 1000);
+    const int n = model->editSettings().size;
+    SelectionCanvas* canvas = edit->slotWidget(0)->canvas();
+    // The display copies follow once the new size has settled.
+    QVERIFY(waitUntil(
+        [&] {
+            return !window_->renders()->renderer()->busy() &&
+                   canvas->shownImage().width() >= canvas->imageRect().width();
+        },
+        20000));
+    const QRect r = canvas->imageRect();
+    QVERIFY2(r.width() > 2 * n, qPrintable(QString::number(r.width())));
+    QCOMPARE(canvas->shownImage().size(), QSize(r.width(), r.height()));
+    QCOMPARE(model->sources()[0].image->width, n);  // what the search scores stays small
+
+    // A drag over the middle half of the shown image selects the middle half of the edit-size
+    // image's pixels.
+    const QPoint from = r.topLeft() + QPoint(r.width() / 4, r.height() / 4);
+    const QPoint to = r.topLeft() + QPoint(3 * r.width() / 4, 3 * r.height() / 4);
+    QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas, to);
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, to);
+    QVERIFY(model->sources()[0].mask.has_value());
+    const Mask& mask = *model->sources()[0].mask;
+    QCOMPARE(mask.width, n);
+    QCOMPARE(mask.height, n);
+    int left = n, right = -1, top = n, bottom = -1;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            if (mask.values[std::size_t(y) * n + x] > 0) {
+                left = std::min(left, x), right = std::max(right, x);
+                top = std::min(top, y), bottom = std::max(bottom, y);
+            }
+    for (auto [got, want] : {std::pair{left, n / 4}, std::pair{top, n / 4},
+                             std::pair{right, 3 * n / 4}, std::pair{bottom, 3 * n / 4}})
+        QVERIFY2(std::abs(got - want) <= 1, qPrintable(QString("box %1,%2 - %3,%4 at %5 px")
+                                                           .arg(left)
+                                                           .arg(top)
+                                                           .arg(right)
+                                                           .arg(bottom)
+                                                           .arg(n)));
+    model->setSourceMask(0, std::nullopt);
+}
+
+void EditTest::searchPreviewIsRenderedAtTheViewportSize() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    QVERIFY(rendersIdle(*window_));
+    const int n = model->editSettings().size;
+    model->setSourceMask(1, rectangleMask(n, n, {n / 4, n / 5, n / 2, n / 3}));
+    edit->generationsBox()->setValue(1000);
+    model->editSettings().population = 40;  // some seconds of search
+    model->editSettings().stallGenerations = 0;
+    edit->runEdit();
+    QVERIFY(edit->runner()->running());
+    // The first preview comes with the first best TF; the search runs for seconds.
+    const bool previewed = waitUntil(
+        [&] { return !edit->previewImage().isNull() || !edit->runner()->running(); }, 60000);
+    const QImage preview = edit->previewImage();
+    const bool stillRunning = edit->runner()->running();
+    edit->runner()->cancel();
+    edit->runner()->wait();
+    QVERIFY2(previewed && stillRunning, qPrintable(edit->statusLabel()->text()));
+    const int full = window_->renders()->fullViewportSize();
+    QCOMPARE(preview.width(), full);
+    QVERIFY2(
+        full > model->editSettings().size && full >= 0.9 * edit->viewport()->imageRect().width(),
+        qPrintable(QString("preview %1 px, viewport %2 px, edit size %3")
+                       .arg(full)
+                       .arg(edit->viewport()->imageRect().width())
+                       .arg(model->editSettings().size)));
+    window_->resize(1200, 800);
 }
 
 void EditTest::cleanupTestCase() { window_.reset(); }

@@ -1,11 +1,14 @@
 // The window at the sizes people use: nothing clipped at the default size and at 1280x720 (each
 // visible label gets the room its text asks for, each table header section fits its title),
-// the window shrinks to 600 px high, and the viewport renders at the size it is shown at.
+// the window shrinks to 600 px high, the viewport renders at the size it is shown at, and two
+// source images fill their columns without a scroll bar.
 // File dialogs open in the last folder used, else the samples. TFS_LAYOUT_SHOTS=DIR saves each tab
 // at each size there, to look at.
 #include <QDir>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -14,6 +17,8 @@
 #include "edit_workspace.h"
 #include "file_folders.h"
 #include "gui_test_support.h"
+#include "selection_canvas.h"
+#include "source_slot_widget.h"
 #include "viewport_widget.h"
 
 using namespace tfs;
@@ -27,6 +32,8 @@ class LayoutTest : public QObject {
     void nothingIsClipped_data();
     void nothingIsClipped();
     void windowShrinksTo600High();
+    void sourceImagesFillTheirColumns_data();
+    void sourceImagesFillTheirColumns();
     void viewportRendersAtItsShownSize();
     void fileDialogsOpenInTheLastFolder();
     void cleanupTestCase();
@@ -129,6 +136,39 @@ void LayoutTest::windowShrinksTo600High() {
     window_->resize(1000, 600);
     QCoreApplication::processEvents();
     QCOMPARE(window_->height(), 600);
+}
+
+void LayoutTest::sourceImagesFillTheirColumns_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1280x720") << QSize(1280, 720);
+    QTest::newRow("1600x1000") << QSize(1600, 1000);
+}
+
+void LayoutTest::sourceImagesFillTheirColumns() {
+    QFETCH(QSize, size);
+    window_->resize(size);
+    window_->tabs()->setCurrentIndex(0);
+    QTest::qWait(300);
+    QVERIFY(rendersIdle(*window_));
+    EditWorkspace* edit = window_->editWorkspace();
+    QScrollArea* scroll = edit->sourcesScroll();
+    QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+    QVERIFY(!scroll->verticalScrollBar()->isVisible());
+    // Squares in tall, narrow columns showed a third to a half of the column's height; the
+    // target's column gives up the width its square image does not use.
+    const int column = scroll->viewport()->height();
+    for (int i = 0; i < 2; ++i) {
+        SelectionCanvas* canvas = edit->slotWidget(i)->canvas();
+        const QRect shown = canvas->imageRect();
+        QCOMPARE(shown.width(), shown.height());
+        QVERIFY2(shown.height() >= 0.65 * column,
+                 qPrintable(QString("source %1: %2 px in a column %3 px high")
+                                .arg(i)
+                                .arg(shown.height())
+                                .arg(column)));
+        QVERIFY(canvas->visibleRegion().boundingRect().contains(shown));
+    }
+    window_->resize(1200, 800);
 }
 
 void LayoutTest::viewportRendersAtItsShownSize() {

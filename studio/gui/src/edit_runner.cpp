@@ -3,9 +3,9 @@
 #include <QElapsedTimer>
 #include <QPointer>
 #include <QtConcurrent>
+#include <optional>
 
 #include "event_wait.h"
-#include "qt_image.h"
 #include "tfs/core/error.h"
 #include "worker_priority.h"
 
@@ -34,8 +34,19 @@ bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest
     auto cancelFlag = cancel_;
     (void)QtConcurrent::run([self, cancelFlag, volume, request = std::move(request)] {
         lowerThreadPriority();
+        // The best TF reaches the GUI at most every 250 ms: the latest one waits for its turn
+        // (checked again every generation), so a search whose best stops changing early still
+        // shows it.
         QElapsedTimer sincePreview;
-        sincePreview.start();
+        std::optional<TransferFunction> unsent;
+        auto sendBest = [&] {
+            if (!unsent || (sincePreview.isValid() && sincePreview.elapsed() < 250)) return;
+            sincePreview.start();
+            QMetaObject::invokeMethod(self, [self, tf = std::move(*unsent)] {
+                if (self) emit self->bestTf(tf);
+            });
+            unsent.reset();
+        };
         const int maxGenerations = request.optimizerSettings.maxGenerations;
         auto onProgress = [&](const Progress& p) {
             if (cancelFlag->load()) return false;
@@ -43,19 +54,13 @@ bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest
                 if (self)
                     emit self->progress(p.generation, maxGenerations, p.bestEnergy, p.meanEnergy);
             });
+            sendBest();
             return !cancelFlag->load();
         };
         // The engine decodes the best genome with its own encoding: the preview is exact.
         auto onBestTf = [&](const TransferFunction& tf) {
-            if (sincePreview.elapsed() <= 250) return;
-            sincePreview.restart();
-            try {
-                const QImage image = toQImage(render(*volume, tf, request.camera, request.render));
-                QMetaObject::invokeMethod(self, [self, image] {
-                    if (self) emit self->preview(image);
-                });
-            } catch (const Error&) {
-            }
+            unsent = tf;
+            sendBest();
         };
         std::shared_ptr<const EditResult> result;
         QString error;

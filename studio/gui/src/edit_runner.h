@@ -1,8 +1,7 @@
 #pragma once
-// Runs one edit (tfs::runEdit) on a worker thread: per-generation progress and a preview of the
-// best TF so far come back through queued signals; cancel() makes the progress callback return
-// false, which the engine answers by throwing Cancelled.
-#include <QImage>
+// Runs one edit (tfs::runEdit) on a worker thread: per-generation progress and the best TF so
+// far come back through queued signals; cancel() makes the progress callback return false, which
+// the engine answers by throwing Cancelled.
 #include <QObject>
 #include <atomic>
 #include <memory>
@@ -26,8 +25,9 @@ class EditRunner : public QObject {
 
   signals:
     void progress(int generation, int maxGenerations, double bestEnergy, double meanEnergy);
-    /// The best TF so far decoded and rendered at the edit size (about 4 per second at most).
-    void preview(const QImage& image);
+    /// The best TF so far, as the engine decodes it (at most every 250 ms): the workspace has it
+    /// rendered at the size it is shown at, which the search's own edit-size images are not.
+    void bestTf(const tfs::TransferFunction& tf);
     void finished(std::shared_ptr<const tfs::EditResult> result);
     void cancelled();
     void failed(const QString& message);

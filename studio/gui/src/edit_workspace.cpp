@@ -13,8 +13,10 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <map>
 
@@ -23,6 +25,7 @@
 #include "history_labels.h"
 #include "qt_image.h"
 #include "render_controller.h"
+#include "selection_canvas.h"
 #include "source_slot_widget.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
@@ -48,15 +51,16 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     auto* slotsHost = new QWidget(this);
     slotsLayout_ = new QHBoxLayout(slotsHost);
     slotsLayout_->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(slotsHost);
-    scroll->setWidgetResizable(true);
+    sourcesScroll_ = new QScrollArea(this);
+    sourcesScroll_->setObjectName(QStringLiteral("sources-scroll"));
+    sourcesScroll_->setWidget(slotsHost);
+    sourcesScroll_->setWidgetResizable(true);
     auto* addSource = new QPushButton(tr("Add source TF..."), this);
     auto* sourcesBox = new QWidget(this);
     auto* sourcesColumn = new QVBoxLayout(sourcesBox);
     sourcesColumn->setContentsMargins(0, 0, 0, 0);
     sourcesColumn->addWidget(new QLabel(tr("<b>Sources</b>: select features, set votes"), this));
-    sourcesColumn->addWidget(scroll, 1);
+    sourcesColumn->addWidget(sourcesScroll_, 1);
     sourcesColumn->addWidget(addSource, 0, Qt::AlignLeft);
 
     size_->setRange(32, 512);
@@ -122,8 +126,9 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     buttons->addWidget(bestView);
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
-    auto* targetBox = new QWidget(this);
-    auto* targetColumn = new QVBoxLayout(targetBox);
+    targetBox_ = new QWidget(this);
+    auto* targetColumn = new QVBoxLayout(targetBox_);
+    targetColumn_ = targetColumn;
     targetColumn->setContentsMargins(0, 0, 0, 0);
     // One line whatever the width (a wrapped title would shrink the viewport and re-render it);
     // the viewport's tooltip names the pan too.
@@ -143,11 +148,14 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     status_->setMinimumHeight(status_->fontMetrics().height());
     targetColumn->addWidget(status_);
 
-    auto* split = new QSplitter(Qt::Horizontal, this);
-    split->addWidget(sourcesBox);
-    split->addWidget(targetBox);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split_ = new QSplitter(Qt::Horizontal, this);
+    split_->addWidget(sourcesBox);
+    split_->addWidget(targetBox_);
+    split_->setStretchFactor(0, 3);
+    split_->setStretchFactor(1, 2);
+    split_->installEventFilter(this);
+    // Once the user places the divider it stays where they put it.
+    connect(split_, &QSplitter::splitterMoved, this, [this] { userSplit_ = true; });
     history_->setViewMode(QListView::IconMode);
     history_->setFlow(QListView::LeftToRight);
     history_->setWrapping(false);
@@ -173,7 +181,7 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
             model_->addSource(model_->history()[i].tf, model_->history()[i].label);
     });
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(split, 1);
+    layout->addWidget(split_, 1);
     layout->addWidget(new QLabel(tr("<b>History</b> (double-click: use as target)"), this));
     layout->addWidget(history_);
 
@@ -198,6 +206,19 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     connect(model_, &StudioModel::sourceChanged, this, [this](int i) {
         if (i < int(slots_.size())) slots_[i]->refresh();
     });
+    connect(model_, &StudioModel::sourceDisplayChanged, this, [this](int i) {
+        if (i < int(slots_.size())) slots_[i]->refresh();
+    });
+    // The source images are rendered again at their shown size once a resize settles.
+    displaySettle_ = new QTimer(this);
+    displaySettle_->setSingleShot(true);
+    displaySettle_->setInterval(150);
+    connect(displaySettle_, &QTimer::timeout, this, [this] {
+        int side = 0;
+        for (SourceSlotWidget* w : slots_)
+            if (w->isVisible()) side = std::max(side, w->canvas()->shownSide());
+        if (side > 0) renders_->setSourceDisplaySize(std::min(side, kMaxViewportRender), true);
+    });
     connect(model_, &StudioModel::historyChanged, this, &EditWorkspace::rebuildHistory);
     // Another project: the last edit's outcome belonged to the one before.
     connect(model_, &StudioModel::cleared, this, [this] {
@@ -219,7 +240,12 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
         status_->setText(
             tr("generation %1 / %2, best energy %3").arg(gen).arg(max).arg(best, 0, 'f', 4));
     });
-    connect(runner_, &EditRunner::preview, this, [this](const QImage& image) {
+    // The best TF so far, rendered at the viewport's size in the background (not the search's
+    // edit-size image scaled up); one that lands after the search ended is dropped.
+    connect(runner_, &EditRunner::bestTf, this,
+            [this](const TransferFunction& tf) { renders_->renderPreview(tf, runningCamera_); });
+    connect(renders_, &RenderController::previewRendered, this, [this](const QImage& image) {
+        if (!runner_->running()) return;
         preview_ = image;
         viewport_->setImage(image);
     });
@@ -266,6 +292,29 @@ void EditWorkspace::dropEvent(QDropEvent* event) {
     event->acceptProposedAction();
 }
 
+bool EditWorkspace::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == split_ && event->type() == QEvent::Resize) balanceColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+void EditWorkspace::balanceColumns() {
+    if (userSplit_ || split_->count() != 2) return;
+    const int total = split_->width() - split_->handleWidth();
+    // The target's image is square and as high as its column leaves it: a target column wider
+    // than that adds only bars beside the image, while the source images beside it are squares
+    // limited by their columns' widths. So the target takes its square (or its least width)
+    // and the sources the rest.
+    const int chrome = targetColumn_->sizeHint().height() - viewport_->sizeHint().height();
+    const int square = split_->height() - chrome;
+    const int sourcesLeast = sourcesScroll_->widget()->minimumSizeHint().width() +
+                             2 * sourcesScroll_->frameWidth() +
+                             sourcesScroll_->verticalScrollBar()->sizeHint().width();
+    int target = std::max(square, targetBox_->minimumSizeHint().width());
+    target =
+        std::min(target, std::max(targetBox_->minimumSizeHint().width(), total - sourcesLeast));
+    split_->setSizes({total - target, target});
+}
+
 SourceSlotWidget* EditWorkspace::slotWidget(int index) const {
     return index >= 0 && index < int(slots_.size()) ? slots_[index] : nullptr;
 }
@@ -288,6 +337,8 @@ void EditWorkspace::rebuildSlots() {
     for (int i = 0; i < int(model_->sources().size()); ++i) {
         auto* w = new SourceSlotWidget(model_, i, this);
         w->setMinimumWidth(220);
+        connect(w->canvas(), &SelectionCanvas::shownSizeChanged, displaySettle_,
+                [this] { displaySettle_->start(); });
         slotsLayout_->addWidget(w);
         slots_.push_back(w);
     }
@@ -351,6 +402,8 @@ void EditWorkspace::runEdit() {
         runningOps_.clear();
         for (const EditOperation& op : request.operations) runningOps_.push_back(op.op);
         runningGenerations_ = request.optimizerSettings.maxGenerations;
+        runningCamera_ = request.camera;
+        preview_ = QImage();  // the last search's
         progress_->setRange(0, runningGenerations_);
         progress_->setValue(0);
         progress_->resetFormat();

@@ -12,7 +12,11 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
 class QSpinBox;
+class QSplitter;
+class QTimer;
+class QVBoxLayout;
 
 namespace tfs::gui {
 
@@ -39,6 +43,8 @@ class EditWorkspace : public QWidget {
     [[nodiscard]] QListWidget* historyStrip() const { return history_; }
     [[nodiscard]] EditRunner* runner() const { return runner_; }
     [[nodiscard]] const QImage& previewImage() const { return preview_; }
+    /// The sources' row, which scrolls when more sources are open than fit.
+    [[nodiscard]] QScrollArea* sourcesScroll() const { return sourcesScroll_; }
 
   public slots:
     void runEdit();
@@ -50,6 +56,7 @@ class EditWorkspace : public QWidget {
     /// A history item dropped on the workspace becomes a source.
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     void rebuildSlots();
@@ -57,12 +64,20 @@ class EditWorkspace : public QWidget {
     void onFinished(std::shared_ptr<const EditResult> result);
     void setRunning(bool running);
     void moveCamera(const Camera& after, const QString& text);
+    /// Divides the width between the sources and the target (until the user moves the divider).
+    void balanceColumns();
 
     StudioModel* model_;
     RenderController* renders_;
     EditRunner* runner_;
     ViewportWidget* viewport_;
     QHBoxLayout* slotsLayout_;
+    QScrollArea* sourcesScroll_ = nullptr;
+    QSplitter* split_ = nullptr;
+    QWidget* targetBox_ = nullptr;
+    QVBoxLayout* targetColumn_ = nullptr;
+    bool userSplit_ = false;  ///< the user placed the divider
+    QTimer* displaySettle_ = nullptr;
     std::vector<SourceSlotWidget*> slots_;
     QPushButton* run_;
     QPushButton* cancel_;
@@ -74,6 +89,7 @@ class EditWorkspace : public QWidget {
     QImage preview_;
     std::vector<EditOp> runningOps_;              ///< names the undo step and history item
     int runningGenerations_ = 0;                  ///< the generations asked for
+    Camera runningCamera_;                        ///< the search's view, for its preview
     std::vector<std::vector<int>> runningSlots_;  ///< per operation and source: its slot
 };
 

@@ -19,7 +19,9 @@ RenderController::RenderController(StudioModel* model, QObject* parent)
     connect(model_, &StudioModel::targetChanged, this, [this] { renderViewport(fullSize_); });
     connect(model_, &StudioModel::sourcesChanged, this, &RenderController::renderAllSources);
     connect(model_, &StudioModel::sourceChanged, this, [this](int i) {
-        if (i < int(model_->sources().size()) && !model_->sources()[i].image) renderSource(i);
+        // A new edit size leaves the display copy as it was; a new TF drops it too.
+        if (i < int(model_->sources().size()) && !model_->sources()[i].image)
+            renderSource(i, model_->sources()[i].display.isNull());
     });
     connect(model_, &StudioModel::historyChanged, this, &RenderController::renderMissingThumbnails);
 }
@@ -29,6 +31,17 @@ void RenderController::setViewportSizes(int full, int interactive, bool rerender
     fullSize_ = full;
     interactiveSize_ = interactive;
     if (rerender && changed) renderViewport(fullSize_);
+}
+
+void RenderController::setSourceDisplaySize(int side, bool rerender) {
+    if (side == displaySize_) return;
+    displaySize_ = side;
+    if (rerender)
+        for (int i = 0; i < int(model_->sources().size()); ++i) renderSourceDisplay(i);
+}
+
+void RenderController::renderPreview(const TransferFunction& tf, const Camera& camera) {
+    if (model_->volume()) renderer_.request(Preview, {model_->volume(), tf, camera, fullSize_});
 }
 
 void RenderController::setCamera(const Camera& camera, bool interactive) {
@@ -54,11 +67,24 @@ void RenderController::renderViewport(int size) {
     renderer_.request(Viewport, {model_->volume(), *model_->targetTf(), model_->camera(), size});
 }
 
-void RenderController::renderSource(int index) {
+void RenderController::renderSource(int index, bool display) {
     if (!model_->volume()) return;
     const SourceSlot& slot = model_->sources()[index];
     renderer_.request(SourceBase + index,
                       {model_->volume(), slot.tf, model_->camera(), model_->editSettings().size});
+    if (display || displaySize_ <= model_->editSettings().size) renderSourceDisplay(index);
+}
+
+void RenderController::renderSourceDisplay(int index) {
+    if (!model_->volume()) return;
+    // Shown no larger than the edit size, the edit-size image is as sharp as a copy would be.
+    if (displaySize_ <= model_->editSettings().size) {
+        if (!model_->sources()[index].display.isNull()) model_->setSourceDisplay(index, {});
+        return;
+    }
+    const SourceSlot& slot = model_->sources()[index];
+    renderer_.request(SourceDisplayBase + index,
+                      {model_->volume(), slot.tf, model_->camera(), displaySize_});
 }
 
 void RenderController::renderAllSources() {
@@ -81,9 +107,15 @@ void RenderController::onRendered(int channel, const QImage& image,
     if (channel == Viewport) {
         viewport_ = image;
         emit viewportRendered(image);
+    } else if (channel == Preview) {
+        emit previewRendered(image);
     } else if (channel >= HistoryBase) {
         thumbnailsAsked_.remove(channel - HistoryBase);
         model_->setHistoryThumbnail(channel - HistoryBase, image);
+    } else if (channel >= SourceDisplayBase) {
+        // One asked for before the shown size changed: the one at the new size follows.
+        if (image.width() == displaySize_)
+            model_->setSourceDisplay(channel - SourceDisplayBase, image);
     } else if (channel >= SourceBase) {
         model_->setSourceImage(channel - SourceBase, std::move(raw));
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Keeps every picture of the document up to date: the target viewport (reduced resolution while
-// the camera is dragged), the source images at the edit size and the history thumbnails. All
-// rendering goes through AsyncRenderer, so none of it runs on the GUI thread.
+// the camera is dragged), the source images at the edit size and at their shown size, the
+// search's preview and the history thumbnails. All rendering goes through AsyncRenderer, so none
+// of it runs on the GUI thread.
 #include <QImage>
 #include <QObject>
 #include <QSet>
@@ -30,14 +31,30 @@ class RenderController : public QObject {
     [[nodiscard]] int lastViewportSize() const { return lastViewportSize_; }
     [[nodiscard]] int fullViewportSize() const { return fullSize_; }
     [[nodiscard]] int interactiveViewportSize() const { return interactiveSize_; }
+    /// The side the source images are shown at: each source is rendered at it too, for the eye
+    /// (SourceSlot::display), when it is larger than the edit size. `rerender`: render the
+    /// display copies again when it changed.
+    void setSourceDisplaySize(int side, bool rerender = false);
+    [[nodiscard]] int sourceDisplaySize() const { return displaySize_; }
+    /// Renders `tf` from `camera` at the viewport's full size: a search's best TF so far.
+    void renderPreview(const TransferFunction& tf, const Camera& camera);
 
   signals:
     void viewportRendered(const QImage& image);
+    void previewRendered(const QImage& image);
 
   private:
-    enum Channel { Viewport = 0, SourceBase = 100, HistoryBase = 10000 };
+    enum Channel {
+        Viewport = 0,
+        Preview = 1,
+        SourceBase = 100,
+        SourceDisplayBase = 5000,
+        HistoryBase = 10000
+    };
     void renderViewport(int size);
-    void renderSource(int index);
+    /// `display`: the display copy too (else only the edit-size image).
+    void renderSource(int index, bool display = true);
+    void renderSourceDisplay(int index);
     void renderAllSources();
     void renderMissingThumbnails();
     void onRendered(int channel, const QImage& image, std::shared_ptr<const Image> raw);
@@ -47,6 +64,7 @@ class RenderController : public QObject {
     QImage viewport_;
     int fullSize_ = 384, interactiveSize_ = 128, lastViewportSize_ = 0;
     int thumbnailSize_ = 72;
+    int displaySize_ = 0;        ///< of the source images as shown (0: not shown yet)
     QSet<int> thumbnailsAsked_;  ///< history items whose thumbnail is on its way
 };
 

@@ -19,6 +19,15 @@ void SelectionCanvas::setImage(const QImage& image) {
     update();
 }
 
+void SelectionCanvas::setDisplayImage(const QImage& image) {
+    display_ = image;
+    update();
+}
+
+int SelectionCanvas::shownSide() const { return int(imageRect().width() * devicePixelRatioF()); }
+
+void SelectionCanvas::resizeEvent(QResizeEvent*) { emit shownSizeChanged(shownSide()); }
+
 void SelectionCanvas::setTool(Tool tool) {
     tool_ = tool;
     setMouseTracking(tool == Tool::Scissors);
@@ -61,7 +70,8 @@ void SelectionCanvas::paintEvent(QPaintEvent*) {
     }
     const QRect r = imageRect();
     p.setRenderHint(QPainter::SmoothPixmapTransform);
-    p.drawImage(r, image_);
+    p.drawImage(r, shownImage());
+    // The mask is at the edit size: scaled over the same square, it covers the same pixels.
     if (!overlay_.isNull()) p.drawImage(r, overlay_);
     const double sx = r.width() / double(image_.width()), sy = r.height() / double(image_.height());
     auto toWidget = [&](QPoint q) { return QPointF(r.x() + q.x() * sx, r.y() + q.y() * sy); };

@@ -160,6 +160,7 @@ void SourceSlotWidget::refresh() {
     title_->setText(QStringLiteral("<b>%1</b>").arg(slot.label.toHtmlEscaped()));
     title_->setToolTip(describeTf(slot.tf));
     canvas_->setImage(slot.image ? toQImage(*slot.image) : QImage());
+    canvas_->setDisplayImage(slot.display);
     // A selection made in another view still counts (a multi-view edit) but would be drawn
     // over the wrong pixels here: it is named instead of drawn.
     const Camera& now = model_->camera();

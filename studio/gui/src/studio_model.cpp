@@ -154,6 +154,12 @@ void StudioModel::setSourceImage(int index, std::shared_ptr<const Image> image) 
     emit sourceChanged(index);
 }
 
+void StudioModel::setSourceDisplay(int index, const QImage& image) {
+    if (index < 0 || index >= int(sources_.size())) return;
+    sources_[index].display = image;
+    emit sourceDisplayChanged(index);
+}
+
 void StudioModel::setSourceMask(int index, std::optional<Mask> mask) {
     if (index < 0 || index >= int(sources_.size())) return;
     sources_[index].drawnMask = mask;
@@ -178,6 +184,7 @@ void StudioModel::setSourceTf(int index, const TransferFunction& tf) {
     if (index < 0 || index >= int(sources_.size())) return;
     sources_[index].tf = tf;
     sources_[index].image.reset();
+    sources_[index].display = QImage();
     emit sourceChanged(index);
 }
 

@@ -29,6 +29,9 @@ struct SourceSlot {
     std::optional<Mask> drawnMask;
     std::optional<Camera> maskCamera;
     std::shared_ptr<const Image> image;  ///< rendered at the edit size from the camera
+    /// The same view rendered at the size it is shown at, for the eye only: the selection and
+    /// the scoring stay on `image` (empty: `image` is shown).
+    QImage display;
 };
 
 struct HistoryItem {
@@ -86,6 +89,8 @@ class StudioModel : public QObject {
     /// Takes a source's render; one at another size than the edit size is a stale render and
     /// is ignored.
     void setSourceImage(int index, std::shared_ptr<const Image> image);
+    /// Takes a source's display copy (SourceSlot::display); emits sourceDisplayChanged.
+    void setSourceDisplay(int index, const QImage& image);
     void setSourceMask(int index, std::optional<Mask> mask);
     void setSourceOp(int index, EditOp op);
     void setSourceVote(int index, double vote);
@@ -119,6 +124,7 @@ class StudioModel : public QObject {
     void targetChanged();
     void sourcesChanged();          ///< a slot was added or removed
     void sourceChanged(int index);  ///< one slot's TF, mask, op, vote or image
+    void sourceDisplayChanged(int index);
     void editSizeChanged(int size);
     void historyChanged();
     void cleared();
