@@ -1,10 +1,13 @@
 // The camera as a user moves it: a turntable drag keeps the head upright (the sample CT's
 // superior axis up the image), a drag or a turn of the wheel is one undo step, view buttons and
 // the best viewpoint are undoable too, and the best viewpoint reports the angles of the view it
-// shows.
+// shows. A volume opens on its standard view (anterior with a patient frame, as in a fresh
+// studio) whatever the last one was turned to, unless a project brings its own camera.
 #include <QComboBox>
+#include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 
@@ -12,6 +15,7 @@
 #include "gui_test_support.h"
 #include "tfs/core/vec3.h"
 #include "tfs/core/views.h"
+#include "tfs/timeline/project.h"
 #include "viewport_widget.h"
 
 using namespace tfs;
@@ -34,6 +38,7 @@ class CameraTest : public QObject {
     void viewButtonsAreUndoable();
     void middleDragPans();
     void bestViewpointReportsTheShownAngles();
+    void openingAVolumeShowsItsStandardView();
     void cleanupTestCase();
 
   private:
@@ -188,6 +193,57 @@ void CameraTest::bestViewpointReportsTheShownAngles() {
     QVERIFY(rendersIdle(*window_));
     model->undoStack()->undo();
     QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::openingAVolumeShowsItsStandardView() {
+    StudioModel* model = window_->model();
+    const auto open = [&](const QString& path, bool viaProject = false) {
+        if (viaProject)
+            window_->openProject(path);
+        else
+            window_->openVolume(path);
+        return waitUntil([&] { return !model->loading(); }, 60000) && rendersIdle(*window_);
+    };
+    const QString oriented = samplePath("data/ct-head-oriented.nhdr");
+    drag(Qt::LeftButton, {90, 30});  // the sample CT turned away from its first view
+    const int steps = model->undoStack()->count(), at = model->undoStack()->index();
+    QVERIFY(open(oriented));
+    QCOMPARE(QFileInfo(model->volumePath()), QFileInfo(oriented));
+    const Volume& volume = model->volume()->volume();
+    QVERIFY(volume.orientationKnown);
+    const PatientAngles angles = patientAngles(volume, model->camera());
+    QVERIFY2(
+        std::abs(angles.azimuth) < 1e-6 && std::abs(angles.elevation) < 1e-6,
+        qPrintable(QString("azimuth %1, elevation %2").arg(angles.azimuth).arg(angles.elevation)));
+    const CameraFrame f = makeFrame(model->camera(), {0, 0, 0}, 1.0);
+    QVERIFY(dot(f.up, superiorAxis(volume)) > 1 - 1e-9);  // head up
+    QCOMPARE(model->camera().panX, 0.0);
+    QVERIFY(sameCamera(window_->editWorkspace()->viewport()->camera(), model->camera()));
+    // Opening is no undo step, and the camera it sets is part of it.
+    QCOMPARE(model->undoStack()->count(), steps);
+    QCOMPARE(model->undoStack()->index(), at);
+
+    // Back on the sample CT (no patient frame), turned again: the first view of a fresh studio.
+    drag(Qt::LeftButton, {-60, 20});
+    QVERIFY(open(samplePath("data/ct-head.nhdr")));
+    QVERIFY(sameCamera(model->camera(), StudioModel().camera()));
+
+    // A project opens in the camera it was saved with, on a volume other than the open one too.
+    timeline::Animation project =
+        timeline::loadProject(samplePath("projects/ct-skin-bone.json").toStdString());
+    project.volume = oriented.toStdString();
+    project.camera.azimuth = 37;
+    project.camera.elevation = -12;
+    project.camera.zoom = 0.9;
+    QTemporaryDir dir;
+    const QString path = dir.filePath("oriented.json");
+    timeline::saveProject(path.toStdString(), project);
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
+    QVERIFY(open(path, true));
+    QCOMPARE(QFileInfo(model->volumePath()), QFileInfo(oriented));
+    QCOMPARE(model->camera().azimuth, 37.0);
+    QCOMPARE(model->camera().elevation, -12.0);
+    QCOMPARE(model->camera().zoom, 0.9);
 }
 
 void CameraTest::cleanupTestCase() { window_.reset(); }

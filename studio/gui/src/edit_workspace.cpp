@@ -99,7 +99,8 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     }
     auto* reset = new QPushButton(tr("Reset"), this);
     reset->setObjectName("view-reset");
-    reset->setToolTip(tr("The default view: anterior for a volume with a patient frame"));
+    reset->setToolTip(
+        tr("The view the volume opened on: anterior for a volume with a patient frame"));
     connect(reset, &QPushButton::clicked, this, [this] {
         const Camera before = model_->camera();
         model_->resetView();

@@ -195,7 +195,7 @@ void MainWindow::openPath(const QString& path) {
     openVolume(path);
 }
 
-void MainWindow::openVolume(const QString& path) {
+void MainWindow::openVolume(const QString& path, bool keepCamera) {
     // The model reports failure through error(); the recent list only keeps what opened.
     auto* guard = new QObject(this);
     connect(model_, &StudioModel::volumeChanged, guard, [this, guard, path] {
@@ -203,7 +203,7 @@ void MainWindow::openVolume(const QString& path) {
         guard->deleteLater();
     });
     connect(model_, &StudioModel::error, guard, [guard] { guard->deleteLater(); });
-    model_->openVolume(path);
+    model_->openVolume(path, keepCamera);
 }
 
 bool MainWindow::isModified() const { return modified_->modified(); }
@@ -273,7 +273,8 @@ bool MainWindow::openProject(const QString& path) {
     for (const auto& key : animation.keyframes)
         model_->addSource(key.tf, QString::fromStdString(key.label));
     const QString volume = QString::fromStdString(animation.volume.string());
-    if (QFileInfo(volume) != QFileInfo(model_->volumePath())) openVolume(volume);
+    // The project's camera, set above, is the view it was saved in: the volume opens in it.
+    if (QFileInfo(volume) != QFileInfo(model_->volumePath())) openVolume(volume, true);
     if (path != recoveryPath()) {
         projectPath_ = path;
         addRecent(path);

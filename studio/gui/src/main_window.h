@@ -50,7 +50,8 @@ class MainWindow : public QMainWindow {
     /// Opens what the file is: a volume, a TF preset (as a source) or a project (.tfsproj or a
     /// project JSON). Errors go to the message bar; the current state stays.
     void openPath(const QString& path);
-    void openVolume(const QString& path);
+    /// Opens a volume on its standard view, or (`keepCamera`, for a project) in the current one.
+    void openVolume(const QString& path, bool keepCamera = false);
     /// Replaces the open project (its sources, history and undo steps too), asking first when
     /// there are unsaved changes. Returns success; errors, or Cancel, leave the project as it was.
     bool openProject(const QString& path);

@@ -22,49 +22,44 @@ struct LoadOutcome {
 
 }  // namespace
 
-StudioModel::StudioModel(QObject* parent) : QObject(parent) {
-    // The sample project's view of the CT head: face on, slightly magnified.
-    camera_.azimuth = 180;
-    camera_.elevation = 90;
-    camera_.zoom = 1.3;
-}
+StudioModel::StudioModel(QObject* parent) : QObject(parent) { camera_ = standardCamera(); }
 
 StudioModel::~StudioModel() = default;
 
-void StudioModel::openVolume(const QString& path) {
+void StudioModel::openVolume(const QString& path, bool keepCamera) {
     if (loading_) {
         emit error(tr("%1: still loading the previous volume").arg(path));
         return;
     }
     loading_ = true;
     auto* watcher = new QFutureWatcher<LoadOutcome>(this);
-    connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this, [this, watcher, path] {
-        const LoadOutcome outcome = watcher->result();
-        watcher->deleteLater();
-        loading_ = false;
-        if (!outcome.volume) {
-            emit error(outcome.error);
-            return;
-        }
-        volume_ = outcome.volume;
-        volumePath_ = path;
-        const Volume& v = volume_->volume();
-        // An oriented volume opens on its anterior view unless the camera was set already.
-        const bool untouched =
-            camera_.azimuth == 0.0 && camera_.elevation == 0.0 && camera_.roll == 0.0;
-        if (v.orientationKnown && untouched) camera_ = viewCamera(v, NamedView::Anterior, camera_);
-        emit volumeChanged();
-        emit cameraChanged();
-        // A volume opened with no TF shows its matching preset rather than a blank view.
-        // (Kept out of the history and replaced by the first source added.)
-        if (!target_) {
-            setTargetTf(makePreset(defaultPresetName(v), v));
-            presetTarget_ = true;
-        }
-        QString notices;
-        for (const auto& n : v.notices) notices += "; " + QString::fromStdString(n);
-        emit info(tr("Opened %1").arg(QFileInfo(path).fileName()) + notices);
-    });
+    connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this,
+            [this, watcher, path, keepCamera] {
+                const LoadOutcome outcome = watcher->result();
+                watcher->deleteLater();
+                loading_ = false;
+                if (!outcome.volume) {
+                    emit error(outcome.error);
+                    return;
+                }
+                volume_ = outcome.volume;
+                volumePath_ = path;
+                const Volume& v = volume_->volume();
+                // The view the last volume was turned to means nothing for this one: it opens on
+                // its standard view, as in a fresh studio.
+                if (!keepCamera) camera_ = standardCamera();
+                emit volumeChanged();
+                emit cameraChanged();
+                // A volume opened with no TF shows its matching preset rather than a blank view.
+                // (Kept out of the history and replaced by the first source added.)
+                if (!target_) {
+                    setTargetTf(makePreset(defaultPresetName(v), v));
+                    presetTarget_ = true;
+                }
+                QString notices;
+                for (const auto& n : v.notices) notices += "; " + QString::fromStdString(n);
+                emit info(tr("Opened %1").arg(QFileInfo(path).fileName()) + notices);
+            });
     watcher->setFuture(QtConcurrent::run([path]() -> LoadOutcome {
         lowerThreadPriority();
         try {
@@ -95,14 +90,21 @@ void StudioModel::showNamedView(NamedView view) {
     if (const std::string n = viewFrameNotice(v); !n.empty()) emit info(QString::fromStdString(n));
 }
 
-void StudioModel::resetView() {
+Camera StudioModel::standardCamera() const {
     Camera c;
     c.projection = camera_.projection;
     c.viewAngle = camera_.viewAngle;
+    c.zoom = 1.3;
     if (volume_ && volume_->volume().orientationKnown)
-        c = viewCamera(volume_->volume(), NamedView::Anterior, c);
-    setCamera(c);
+        return viewCamera(volume_->volume(), NamedView::Anterior, c);
+    // Without a patient frame there is no front to find: the sample CT head's face, whose
+    // voxel axes run left, anterior, superior.
+    c.azimuth = 180;
+    c.elevation = 90;
+    return c;
 }
+
+void StudioModel::resetView() { setCamera(standardCamera()); }
 
 void StudioModel::setTargetTf(const TransferFunction& tf) {
     target_ = tf;

@@ -58,8 +58,11 @@ class StudioModel : public QObject {
     ~StudioModel() override;
 
     /// Loads and prepares the volume on a worker thread; volumeChanged on success, error() with
-    /// the reader's one-line message otherwise (the current volume stays).
-    void openVolume(const QString& path);
+    /// the reader's one-line message otherwise (the current volume stays). The camera goes to
+    /// the new volume's standard view (standardCamera) unless `keepCamera` (a project's own
+    /// camera, set before its volume opens). Neither is an undo step: the undo stack and the
+    /// history stay as they were.
+    void openVolume(const QString& path, bool keepCamera = false);
     /// Takes a volume already in memory (tests, tools). Throws InputError when it is invalid.
     void setVolume(Volume volume, const QString& path);
     [[nodiscard]] bool loading() const { return loading_; }
@@ -71,9 +74,12 @@ class StudioModel : public QObject {
     /// The camera showing the open volume from the named side of the patient (from its patient
     /// frame; the volume axes taken as L, P, S without one), keeping the zoom. No volume: no-op.
     void showNamedView(NamedView view);
-    /// Back to the volume's default camera: anterior for a volume with a patient frame, VTK's
-    /// default otherwise; zoom 1.
+    /// Back to the open volume's standard view, the one it opened on.
     void resetView();
+    /// The view a volume opens on: from the front of the patient (anterior, head up) for a volume
+    /// with a patient frame, else the studio's first view (the sample CT's face); slightly
+    /// magnified, centred, in the current projection.
+    [[nodiscard]] Camera standardCamera() const;
 
     [[nodiscard]] const std::optional<TransferFunction>& targetTf() const { return target_; }
     /// Sets the target without undo (the undo commands call it). Adds nothing to history.
