@@ -38,6 +38,7 @@ class CameraTest : public QObject {
     void viewButtonsAreUndoable();
     void middleDragPans();
     void bestViewpointReportsTheShownAngles();
+    void resetReturnsToTheOpeningView();
     void openingAVolumeShowsItsStandardView();
     void cleanupTestCase();
 
@@ -192,6 +193,23 @@ void CameraTest::bestViewpointReportsTheShownAngles() {
     if (std::abs(shown.elevation) < 89.0) QVERIFY(dot(f.up, up) > 0.0);
     QVERIFY(rendersIdle(*window_));
     model->undoStack()->undo();
+    QVERIFY(rendersIdle(*window_));
+}
+
+void CameraTest::resetReturnsToTheOpeningView() {
+    StudioModel* model = window_->model();
+    drag(Qt::LeftButton, {70, -25});
+    drag(Qt::MiddleButton, {20, 10});
+    const Camera turned = model->camera();
+    QVERIFY(!sameCamera(turned, model->standardCamera()));
+    const int steps = model->undoStack()->index();
+    window_->editWorkspace()->findChild<QPushButton*>("view-reset")->click();
+    QCOMPARE(model->undoStack()->index(), steps + 1);
+    // The sample CT has no patient frame: a fresh studio's first view.
+    QVERIFY(sameCamera(model->camera(), StudioModel().camera()));
+    QVERIFY(rendersIdle(*window_));
+    model->undoStack()->undo();
+    QVERIFY(sameCamera(model->camera(), turned));
     QVERIFY(rendersIdle(*window_));
 }
 

@@ -3,6 +3,7 @@
 // progress bar that ends at the generations it ran. The source images and the search's preview
 // are drawn at the size they are shown at, while the selection stays in edit-size pixels.
 #include <QLabel>
+#include <QListWidget>
 #include <QProgressBar>
 #include <QSpinBox>
 #include <QtTest>
@@ -28,6 +29,7 @@ class EditTest : public QObject {
     void changingTheEditSizeKeepsTheSelections();
     void earlyConvergenceIsExplained();
     void aSearchToItsLimitSaysSo();
+    void historyNamesEachEditWithAThumbnail();
     void sourcesAreSharpAndSelectedAtTheEditSize();
     void searchPreviewIsRenderedAtTheViewportSize();
     void cleanupTestCase();
@@ -133,6 +135,25 @@ void EditTest::aSearchToItsLimitSaysSo() {
     QCOMPARE(edit->progressBar()->maximum(), 3);
     QCOMPARE(edit->progressBar()->value(), 3);
     QVERIFY(!edit->progressBar()->text().contains("converged"));
+}
+
+void EditTest::historyNamesEachEditWithAThumbnail() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    QVERIFY(rendersIdle(*window_));
+    const auto& history = model->history();
+    QVERIFY(history.size() >= 4);  // two sources and the edits run above
+    QCOMPARE(edit->historyStrip()->count(), int(history.size()));
+    for (int i = 0; i < int(history.size()); ++i) {
+        QListWidgetItem* item = edit->historyStrip()->item(i);
+        QCOMPARE(item->text(), history[i].label);
+        QVERIFY2(!history[i].thumbnail.isNull(), qPrintable(history[i].label));
+        QVERIFY(!item->icon().isNull());
+    }
+    // An edit is named by what it did, not "Edit (fuse)": the operation and the source's vote.
+    const QString last = history.back().label;
+    QVERIFY2(last.startsWith("fuse ") && last.contains("ct-bone") && last.contains(" s)"),
+             qPrintable(last));
 }
 
 void EditTest::sourcesAreSharpAndSelectedAtTheEditSize() {

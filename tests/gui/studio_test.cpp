@@ -34,6 +34,7 @@
 #include "tf_curve_editor.h"
 #include "tf_panel.h"
 #include "tf_widget_editor.h"
+#include "tfs/tf/presets.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/transport.h"
 #include "timeline_model.h"
@@ -124,6 +125,16 @@ void StudioTest::opensTheSampleVolume() {
     QCOMPARE(model->volume()->volume().dims[0], 256);
     QCOMPARE(model->volumePath(), path);
     QVERIFY(QSettings().value("recentFiles").toStringList().contains(path));
+    // Opened with no TF, it shows its matching preset (not an empty curve and a target asking
+    // for a volume); the preset stays out of the history.
+    const Volume& volume = model->volume()->volume();
+    QVERIFY(model->targetTf().has_value());
+    QCOMPARE(serializeTransferFunction(*model->targetTf()),
+             serializeTransferFunction(makePreset(defaultPresetName(volume), volume)));
+    QVERIFY(model->history().empty());
+    QVERIFY(!window_->tfPanel()->editor()->tf().opacity.empty());
+    QVERIFY(
+        waitUntil([&] { return !window_->editWorkspace()->viewport()->image().isNull(); }, 60000));
 }
 
 void StudioTest::corruptVolumeKeepsTheCurrentOne() {
