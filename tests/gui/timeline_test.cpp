@@ -156,8 +156,10 @@ void TimelineTest::comparisonPlotsWhatItsTextMeasures() {
     StudioModel* model = window_->model();
     tween({3});
     if (QTest::currentTestFailed()) return;
-    model->editSettings().generations = 3;
-    model->editSettings().population = 8;
+    // Searches long enough (several hundred ms per in-between) that the bar's states outlast the
+    // 100 ms progress throttle and the polling below (3 x 8 finished between two polls).
+    model->editSettings().generations = 4;
+    model->editSettings().population = 16;
     ComparisonPanel* panel = window_->comparisonPanel();
     window_->tabs()->setCurrentWidget(panel);
     QVERIFY(panel->compare());
@@ -237,8 +239,10 @@ void TimelineTest::similarityProgressMovesPerGeneration() {
     timeline->setSegment(0, {timeline::TweenMethod::Similarity, 3});
     EditSettings& settings = window_->model()->editSettings();
     const EditSettings before = settings;
-    settings.generations = 3;
-    settings.population = 8;
+    // Long enough per in-between to outlast the 100 ms progress throttle: a 3 x 8 search could
+    // finish the second in-between between two reports.
+    settings.generations = 4;
+    settings.population = 16;
     QStringList texts;
     std::vector<int> values;
     auto* bar = panel->findChild<QProgressBar*>();

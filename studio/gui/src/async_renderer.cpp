@@ -37,7 +37,7 @@ void AsyncRenderer::start(int channel, RenderJob job) {
     running_.insert(channel, true);
     ++inFlight_;
     QPointer<AsyncRenderer> self(this);
-    (void)QtConcurrent::run([self, channel, job = std::move(job)] {
+    (void)QtConcurrent::run(backgroundPool(), [self, channel, job = std::move(job)] {
         lowerThreadPriority();
         std::shared_ptr<const Image> raw;
         QString error;

@@ -164,39 +164,39 @@ bool ComparisonPanel::compare() {
             });
         },
         0.1);
-    (void)QtConcurrent::run(
-        [self, volume = studio_->volume(), animation, options, generation]() mutable {
-            lowerThreadPriority();
-            auto result = std::make_shared<ComparisonResult>();
-            QString error;
-            try {
-                for (timeline::TweenMethod method : kComparedMethods) {
-                    ComparisonRun run;
-                    run.method = method;
-                    options.method = method;
-                    run.sequence = timeline::tweenAnimation(*volume, animation, options);
-                    run.metrics = timeline::measure(run.sequence);
-                    result->runs.push_back(std::move(run));
-                }
-            } catch (const std::exception& e) {
-                error = QString::fromStdString(e.what());
+    (void)QtConcurrent::run(backgroundPool(), [self, volume = studio_->volume(), animation, options,
+                                               generation]() mutable {
+        lowerThreadPriority();
+        auto result = std::make_shared<ComparisonResult>();
+        QString error;
+        try {
+            for (timeline::TweenMethod method : kComparedMethods) {
+                ComparisonRun run;
+                run.method = method;
+                options.method = method;
+                run.sequence = timeline::tweenAnimation(*volume, animation, options);
+                run.metrics = timeline::measure(run.sequence);
+                result->runs.push_back(std::move(run));
             }
-            QMetaObject::invokeMethod(self, [self, result, error, generation] {
-                if (!self) return;
-                self->running_ = false;
-                self->run_->setEnabled(true);
-                self->busy_->setRange(0, 1);
-                self->busy_->setValue(1);
-                self->busy_->setFormat(QStringLiteral("%p%"));
-                if (generation != self->generation_) return;  // made for the project before
-                if (!error.isEmpty()) {
-                    emit self->studio_->error(error);
-                    return;
-                }
-                self->result_ = result;
-                self->showResult();
-            });
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(self, [self, result, error, generation] {
+            if (!self) return;
+            self->running_ = false;
+            self->run_->setEnabled(true);
+            self->busy_->setRange(0, 1);
+            self->busy_->setValue(1);
+            self->busy_->setFormat(QStringLiteral("%p%"));
+            if (generation != self->generation_) return;  // made for the project before
+            if (!error.isEmpty()) {
+                emit self->studio_->error(error);
+                return;
+            }
+            self->result_ = result;
+            self->showResult();
         });
+    });
     return true;
 }
 

@@ -32,7 +32,8 @@ bool EditRunner::start(std::shared_ptr<const PreparedVolume> volume, EditRequest
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     QPointer<EditRunner> self(this);
     auto cancelFlag = cancel_;
-    (void)QtConcurrent::run([self, cancelFlag, volume, request = std::move(request)] {
+    (void)QtConcurrent::run(backgroundPool(), [self, cancelFlag, volume,
+                                               request = std::move(request)] {
         lowerThreadPriority();
         // The best TF reaches the GUI at most every 250 ms: the latest one waits for its turn
         // (checked again every generation), so a search whose best stops changing early still

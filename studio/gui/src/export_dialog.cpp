@@ -182,29 +182,30 @@ bool ExportDialog::saveStill(const QString& path) {
     settings.width = width_->value();
     settings.height = height_->value();
     QPointer<ExportDialog> self(this);
-    (void)QtConcurrent::run([self, volume = studio_->volume(), tf = *studio_->targetTf(),
-                             camera = studio_->camera(), settings, path] {
-        lowerThreadPriority();
-        QString error;
-        try {
-            writePng(path.toStdString(), tfs::render(*volume, tf, camera, settings));
-        } catch (const std::exception& e) {
-            error = QString::fromStdString(e.what());
-        }
-        QMetaObject::invokeMethod(self, [self, error, path] {
-            if (!self) return;
-            self->stillRunning_ = false;
-            self->still_->setEnabled(true);
-            if (!error.isEmpty()) {
-                self->lastError_ = error;
-                self->status_->setText(error);
-                emit self->failed(error);
-            } else {
-                self->status_->setText(tr("Wrote %1").arg(path));
-                emit self->stillSaved(path);
+    (void)QtConcurrent::run(
+        backgroundPool(), [self, volume = studio_->volume(), tf = *studio_->targetTf(),
+                           camera = studio_->camera(), settings, path] {
+            lowerThreadPriority();
+            QString error;
+            try {
+                writePng(path.toStdString(), tfs::render(*volume, tf, camera, settings));
+            } catch (const std::exception& e) {
+                error = QString::fromStdString(e.what());
             }
+            QMetaObject::invokeMethod(self, [self, error, path] {
+                if (!self) return;
+                self->stillRunning_ = false;
+                self->still_->setEnabled(true);
+                if (!error.isEmpty()) {
+                    self->lastError_ = error;
+                    self->status_->setText(error);
+                    emit self->failed(error);
+                } else {
+                    self->status_->setText(tr("Wrote %1").arg(path));
+                    emit self->stillSaved(path);
+                }
+            });
         });
-    });
     return true;
 }
 
@@ -265,8 +266,8 @@ bool ExportDialog::startExport() {
         const std::filesystem::path out = path_->text().toStdString();
         setRunning(true);
         status_->setText(tr("exporting..."));
-        (void)QtConcurrent::run([self, volume = studio_->volume(), animation, sequence, durations,
-                                 out, settings] {
+        (void)QtConcurrent::run(backgroundPool(), [self, volume = studio_->volume(), animation,
+                                                   sequence, durations, out, settings] {
             lowerThreadPriority();
             QString error;
             bool cancelled = false;

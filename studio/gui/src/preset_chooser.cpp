@@ -65,7 +65,7 @@ void PresetChooser::renderThumbnails() {
     rendered_ = model_->camera();
     const quint64 request = ++request_;
     QPointer<PresetChooser> self(this);
-    (void)QtConcurrent::run([self, volume, camera = model_->camera(), request] {
+    (void)QtConcurrent::run(backgroundPool(), [self, volume, camera = model_->camera(), request] {
         lowerThreadPriority();
         RenderSettings settings;
         settings.width = settings.height = kThumbnail;

@@ -60,7 +60,7 @@ void StudioModel::openVolume(const QString& path, bool keepCamera) {
                 for (const auto& n : v.notices) notices += "; " + QString::fromStdString(n);
                 emit info(tr("Opened %1").arg(QFileInfo(path).fileName()) + notices);
             });
-    watcher->setFuture(QtConcurrent::run([path]() -> LoadOutcome {
+    watcher->setFuture(QtConcurrent::run(backgroundPool(), [path]() -> LoadOutcome {
         lowerThreadPriority();
         try {
             return {std::make_shared<const PreparedVolume>(loadVolume(path.toStdString())), {}};

@@ -142,7 +142,7 @@ void TfPanel::loadHistogram() {
         watcher->deleteLater();
         editor_->setHistogram(info.histogram, info.minValue, info.maxValue);
     });
-    watcher->setFuture(QtConcurrent::run([volume] {
+    watcher->setFuture(QtConcurrent::run(backgroundPool(), [volume] {
         lowerThreadPriority();
         return describe(volume->volume(), 256);
     }));
@@ -152,7 +152,7 @@ void TfPanel::loadHistogram() {
         image->deleteLater();
         if (model_->volume() == volume) widgets_->setHistogram(image->result());
     });
-    image->setFuture(QtConcurrent::run([volume] {
+    image->setFuture(QtConcurrent::run(backgroundPool(), [volume] {
         lowerThreadPriority();
         return histogramImage(valueGradientHistogram(
             *volume, volume->valueMin(), volume->valueMax(), volume->gradientMax(), 256, 128));

@@ -337,8 +337,8 @@ bool TimelinePanel::mergeSelected() {
     merging_ = true;
     QPointer<TimelinePanel> self(this);
     const quint64 revision = timeline_->revision();
-    (void)QtConcurrent::run([self, volume = studio_->volume(), animation, merge, optimizer,
-                             revision] {
+    (void)QtConcurrent::run(backgroundPool(), [self, volume = studio_->volume(), animation, merge,
+                                               optimizer, revision] {
         lowerThreadPriority();
         std::optional<timeline::Keyframe> merged;
         QString error;

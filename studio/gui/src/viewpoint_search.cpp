@@ -13,7 +13,7 @@ void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> v
                        std::function<void(const ViewScore&)> onDone,
                        std::function<void(const QString&)> onError) {
     QPointer<QObject> guard(context);
-    (void)QtConcurrent::run([=] {
+    (void)QtConcurrent::run(backgroundPool(), [=] {
         lowerThreadPriority();
         ViewScore best;
         QString error;

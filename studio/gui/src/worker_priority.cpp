@@ -1,5 +1,8 @@
 #include "worker_priority.h"
 
+#include <QCoreApplication>
+#include <QThreadPool>
+
 #if defined(__linux__)
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -18,6 +21,11 @@ void lowerThreadPriority() {
     if (getpriority(PRIO_PROCESS, id_t(tid)) < kNice)
         (void)setpriority(PRIO_PROCESS, id_t(tid), kNice);
 #endif
+}
+
+QThreadPool* backgroundPool() {
+    static QThreadPool* pool = new QThreadPool(QCoreApplication::instance());
+    return pool;
 }
 
 }  // namespace tfs::gui
