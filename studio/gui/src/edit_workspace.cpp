@@ -145,8 +145,15 @@ EditWorkspace::EditWorkspace(StudioModel* model, RenderController* renders, QWid
     // The status changes every generation: a label that asked for its text's width would
     // re-lay out (and repaint) the whole window each time.
     status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-    // Nor may its first line move the layout: the viewport would shrink and render again.
-    status_->setMinimumHeight(status_->fontMetrics().height());
+    // Nor may its text move the layout: the viewport would shrink and render again. Two lines,
+    // wrapped: the target's column is only as wide as its square image, narrower than a search's
+    // outcome on one line.
+    status_->setWordWrap(true);
+    status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    status_->setFixedHeight(2 * status_->fontMetrics().lineSpacing());
+    // That second line comes out of the viewport's least height, so that the window still
+    // shrinks to 600 px high.
+    viewport_->setMinimumHeight(std::max(96, 128 - status_->fontMetrics().lineSpacing()));
     targetColumn->addWidget(status_);
 
     split_ = new QSplitter(Qt::Horizontal, this);
@@ -432,7 +439,8 @@ void EditWorkspace::onFinished(std::shared_ptr<const EditResult> result) {
     progress_->setRange(0, std::max(1, result->generations));
     progress_->setValue(progress_->maximum());
     if (early) progress_->setFormat(tr("converged at %v generations"));
-    status_->setText(tr("%1; energy %2 (linear %3), %4 s")
+    // No break between a number and its unit in the wrapped line.
+    status_->setText(tr("%1; energy %2 (linear %3), %4\u00a0s")
                          .arg(how)
                          .arg(result->energy, 0, 'f', 4)
                          .arg(result->linear.energy, 0, 'f', 4)
