@@ -1,10 +1,14 @@
 // The export dialog's sizes: 1080p by default (no longer the tween's square), each named size
 // of the library gives the encoder its stated width and height, a custom size follows an opened
 // project, and a still of the current view comes out at the chosen size, framed like the square
-// view (padded at the sides, not stretched).
+// view (padded at the sides, not stretched). A GUI export and a CLI export of one project time
+// their frames alike.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
+#include <QFileInfo>
 #include <QImage>
+#include <QProcess>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -13,7 +17,10 @@
 #include "gui_test_support.h"
 #include "tfs/core/frame_sizes.h"
 #include "tfs/export/pipeline.h"
+#include "tfs/timeline/project.h"
 #include "timeline_model.h"
+#include "timeline_panel.h"
+#include "tween_runner.h"
 
 using namespace tfs;
 using namespace tfs::gui;
@@ -43,6 +50,7 @@ class ExportTest : public QObject {
     void customSizeFollowsAnOpenedProject();
     void stillIsFramedLikeTheSquareView();
     void overlaysReachTheExport();
+    void guiAndCliExportsTimeFramesAlike();
     void cleanupTestCase();
 
   private:
@@ -138,6 +146,77 @@ void ExportTest::overlaysReachTheExport() {
     QVERIFY(dialog_->exportSettings().overlay.annotations.scaleBar);
     letters->setChecked(false);
     bar->setChecked(false);
+}
+
+namespace {
+
+/// How many encoded frames each shown image lasts, in order, in a PNG-sequence export at a
+/// constant rate: its timing, whatever the renders' pixels.
+std::vector<int> runLengths(const QString& folder) {
+    std::vector<int> runs;
+    QImage last;
+    for (const QString& name : QDir(folder).entryList({"frame_*.png"}, QDir::Files, QDir::Name)) {
+        const QImage image(QDir(folder).filePath(name));
+        if (!runs.empty() && image == last)
+            ++runs.back();
+        else
+            runs.push_back(1);
+        last = image;
+    }
+    return runs;
+}
+
+QString runsText(const std::vector<int>& runs) {
+    QStringList out;
+    for (int r : runs) out << QString::number(r);
+    return out.join(' ');
+}
+
+}  // namespace
+
+// Issue 15: the studio timed its export with a rule of its own, which differed from the
+// library's when segments have different frame counts. Both programs now use
+// timeline::frameDurations; here their outputs of one project are compared, holds and fisheye
+// on: each tween frame must last as many encoded frames in both.
+void ExportTest::guiAndCliExportsTimeFramesAlike() {
+    const QString cli = qEnvironmentVariable("TFS_BINARY_DIR") + "/studio/tfstudio-cli";
+    if (!QFileInfo(cli).isExecutable()) QSKIP("tfstudio-cli is not built");
+    timeline::Animation project =
+        timeline::loadProject(samplePath("projects/ct-presentation.json").toStdString());
+    QVERIFY(project.fisheye && project.keyframes.size() == 3);
+    project.segments = {{timeline::TweenMethod::Linear, 3}, {timeline::TweenMethod::Linear, 6}};
+    project.width = project.height = 48;
+    const QString path = scratch_.filePath("uneven.json");
+    timeline::saveProject(path.toStdString(), project);
+
+    window_->setUnsavedPrompt([](const QString&) { return MainWindow::UnsavedAnswer::Discard; });
+    QVERIFY(window_->openProject(path));
+    QVERIFY(waitUntil([&] { return !window_->model()->loading(); }, 60000));
+    window_->timelinePanel()->generate();
+    QVERIFY(waitUntil([&] { return !window_->timelinePanel()->runner()->running(); }, 60000));
+    QCOMPARE(int(window_->timeline()->frames().size()), 3 + 6 + 1);
+    const QString gui = scratch_.filePath("gui-frames");
+    dialog_->setOutputPath(gui);
+    dialog_->setCodec("png");
+    dialog_->setSize(48, 48);
+    QVERIFY(dialog_->startExport());
+    QVERIFY(waitUntil([&] { return !dialog_->running(); }, 60000));
+    QVERIFY2(dialog_->lastError().isEmpty(), qPrintable(dialog_->lastError()));
+
+    const QString out = scratch_.filePath("cli-frames");
+    QProcess process;
+    process.start(cli, {"export", path, "--codec", "png", "-o", out, "-q", "--no-cache"});
+    QVERIFY(process.waitForFinished(60000));
+    QVERIFY2(process.exitCode() == 0, process.readAllStandardError().constData());
+
+    const std::vector<int> shown = runLengths(gui), written = runLengths(out);
+    QVERIFY2(shown == written,
+             qPrintable("studio: " + runsText(shown) + "\nCLI: " + runsText(written)));
+    // The comparison means something: the ten frames, the holds longer than the rest.
+    QVERIFY2(shown.size() >= 8, qPrintable(runsText(shown)));
+    QVERIFY2(*std::max_element(shown.begin(), shown.end()) >
+                 *std::min_element(shown.begin(), shown.end()) + 5,
+             qPrintable(runsText(shown)));
 }
 
 void ExportTest::cleanupTestCase() { window_.reset(); }
