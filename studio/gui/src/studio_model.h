@@ -29,6 +29,9 @@ struct SourceSlot {
     std::optional<Mask> drawnMask;
     std::optional<Camera> maskCamera;
     std::shared_ptr<const Image> image;  ///< rendered at the edit size from the camera
+    /// The same view rendered at the size it is shown at, for the eye only: the selection and
+    /// the scoring stay on `image` (empty: `image` is shown).
+    QImage display;
 };
 
 struct HistoryItem {
@@ -55,8 +58,11 @@ class StudioModel : public QObject {
     ~StudioModel() override;
 
     /// Loads and prepares the volume on a worker thread; volumeChanged on success, error() with
-    /// the reader's one-line message otherwise (the current volume stays).
-    void openVolume(const QString& path);
+    /// the reader's one-line message otherwise (the current volume stays). The camera goes to
+    /// the new volume's standard view (standardCamera) unless `keepCamera` (a project's own
+    /// camera, set before its volume opens). Neither is an undo step: the undo stack and the
+    /// history stay as they were.
+    void openVolume(const QString& path, bool keepCamera = false);
     /// Takes a volume already in memory (tests, tools). Throws InputError when it is invalid.
     void setVolume(Volume volume, const QString& path);
     [[nodiscard]] bool loading() const { return loading_; }
@@ -68,9 +74,12 @@ class StudioModel : public QObject {
     /// The camera showing the open volume from the named side of the patient (from its patient
     /// frame; the volume axes taken as L, P, S without one), keeping the zoom. No volume: no-op.
     void showNamedView(NamedView view);
-    /// Back to the volume's default camera: anterior for a volume with a patient frame, VTK's
-    /// default otherwise; zoom 1.
+    /// Back to the open volume's standard view, the one it opened on.
     void resetView();
+    /// The view a volume opens on: from the front of the patient (anterior, head up) for a volume
+    /// with a patient frame, else the studio's first view (the sample CT's face); slightly
+    /// magnified, centred, in the current projection.
+    [[nodiscard]] Camera standardCamera() const;
 
     /// The crop box and planes every render of the target, the sources and the edits use (an
     /// edit scores the clipped images). Set without undo (SetClippingCommand calls it);
@@ -93,6 +102,8 @@ class StudioModel : public QObject {
     /// Takes a source's render; one at another size than the edit size is a stale render and
     /// is ignored.
     void setSourceImage(int index, std::shared_ptr<const Image> image);
+    /// Takes a source's display copy (SourceSlot::display); emits sourceDisplayChanged.
+    void setSourceDisplay(int index, const QImage& image);
     void setSourceMask(int index, std::optional<Mask> mask);
     void setSourceOp(int index, EditOp op);
     void setSourceVote(int index, double vote);
@@ -127,6 +138,7 @@ class StudioModel : public QObject {
     void targetChanged();
     void sourcesChanged();          ///< a slot was added or removed
     void sourceChanged(int index);  ///< one slot's TF, mask, op, vote or image
+    void sourceDisplayChanged(int index);
     void editSizeChanged(int size);
     void historyChanged();
     void cleared();
