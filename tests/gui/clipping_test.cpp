@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -12,10 +13,12 @@
 #include "clipping_panel.h"
 #include "edit_workspace.h"
 #include "gui_test_support.h"
+#include "tfs/io/volume_io.h"
 #include "tfs/render/annotations.h"
 #include "tfs/tf/tf_io.h"
 #include "timeline_model.h"
 #include "track_view.h"
+#include "undo_commands.h"
 #include "viewport_widget.h"
 
 using namespace tfs;
@@ -53,6 +56,7 @@ class ClippingTest : public QObject {
     void draggingACropFaceMovesThatBound();
     void draggingAPlaneHandleMovesThePlane();
     void offTheHandlesTheViewStillTurns();
+    void anotherVolumeDropsTheOldClippingSteps();
     void cleanupTestCase();
 
   private:
@@ -251,6 +255,71 @@ void ClippingTest::offTheHandlesTheViewStillTurns() {
     QVERIFY(sameClipping(model->clipping(), c));
     model->setClipping({});
     window_->renders()->setCamera(Camera{}, false);
+}
+
+// The reported failure: a crop made on the CT head, another volume opened, undo put the CT's crop
+// (in the CT's millimetres, outside the MRI) back and the view failed to render.
+void ClippingTest::anotherVolumeDropsTheOldClippingSteps() {
+    StudioModel* model = window_->model();
+    ClippingPanel* panel = window_->editWorkspace()->clippingPanel();
+    window_->tabs()->setCurrentWidget(window_->editWorkspace());
+    const QString mri = samplePath("data/mri-brain.nii.gz");
+    // A 5 mm slab at an end of the CT that lies beyond the MRI (the CT is wider along x).
+    const Volume& ct = model->volume()->volume();
+    const Volume other = loadVolume(mri.toStdString());
+    const double c0 = ct.origin[0], c1 = c0 + ct.extent()[0];
+    const double m0 = other.origin[0], m1 = m0 + other.extent()[0];
+    const bool high = c1 - 5 > m1;
+    QVERIFY(high || c0 + 5 < m0);
+    panel->boxToggle()->setChecked(true);  // the CT's box
+    panel->boundBox(high ? 0 : 1)->setValue(high ? c1 - 5 : c0 + 5);
+    const Clipping slab = model->clipping();
+    // Undoing this step alone would bring the slab back.
+    panel->boundBox(high ? 1 : 0)->setValue(high ? c1 - 1 : c0 + 1);
+    QVERIFY(model->clipping().box);
+    QUndoStack* undo = model->undoStack();
+    QVERIFY(rendersIdle(*window_));
+
+    window_->openVolume(mri);
+    QVERIFY(waitUntil([&] { return !model->loading(); }, 60000));
+    QVERIFY(model->volumePath().endsWith("mri-brain.nii.gz"));
+    QVERIFY(!model->clipping().active());
+    QVERIFY(rendersIdle(*window_));
+    // The premise: the slab lies outside the MRI, so rendering it there is an error.
+    bool outside = false;
+    try {
+        validate(slab, model->volume()->volume(), "slab");
+    } catch (const InputError&) {
+        outside = true;
+    }
+    QVERIFY(outside);
+
+    // Every clipping step left is the CT's: its undo changes nothing, renders fine and drops
+    // the step (so no redo brings it back either).
+    QSignalSpy errors(model, &StudioModel::error);
+    const auto clippingSteps = [&] {
+        int n = 0;
+        for (int i = 0; i < undo->count(); ++i)
+            n += dynamic_cast<const SetClippingCommand*>(undo->command(i)) != nullptr;
+        return n;
+    };
+    QVERIFY(clippingSteps() >= 3);
+    const int steps = undo->count();
+    for (int i = 0; i < steps && undo->canUndo(); ++i) {
+        undo->undo();
+        QVERIFY(!model->clipping().active());
+        QVERIFY(rendersIdle(*window_));
+    }
+    QCOMPARE(errors.count(), 0);
+    QCOMPARE(clippingSteps(), 0);
+    QVERIFY(!panel->boxToggle()->isChecked());
+
+    // A crop made on the new volume undoes as before.
+    panel->boxToggle()->setChecked(true);
+    QVERIFY(model->clipping().box);
+    undo->undo();
+    QVERIFY(!model->clipping().active());
+    QCOMPARE(errors.count(), 0);
 }
 
 void ClippingTest::cleanupTestCase() { window_.reset(); }

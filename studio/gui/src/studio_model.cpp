@@ -48,6 +48,7 @@ void StudioModel::openVolume(const QString& path) {
         }
         volume_ = outcome.volume;
         volumePath_ = path;
+        ++volumeSerial_;
         clipping_ = {};
         const Volume& v = volume_->volume();
         // An oriented volume opens on its anterior view unless the camera was set already.
@@ -79,6 +80,7 @@ void StudioModel::openVolume(const QString& path) {
 void StudioModel::setVolume(Volume volume, const QString& path) {
     volume_ = std::make_shared<const PreparedVolume>(std::move(volume));
     volumePath_ = path;
+    ++volumeSerial_;
     clipping_ = {};
     emit volumeChanged();
 }

@@ -62,6 +62,8 @@ class StudioModel : public QObject {
     [[nodiscard]] bool loading() const { return loading_; }
     [[nodiscard]] std::shared_ptr<const PreparedVolume> volume() const { return volume_; }
     [[nodiscard]] QString volumePath() const { return volumePath_; }
+    /// Counts the volumes opened: an undo step made for one volume knows when another is open.
+    [[nodiscard]] quint64 volumeSerial() const { return volumeSerial_; }
 
     [[nodiscard]] const Camera& camera() const { return camera_; }
     void setCamera(const Camera& camera);
@@ -75,7 +77,8 @@ class StudioModel : public QObject {
     /// The crop box and planes every render of the target, the sources and the edits use (an
     /// edit scores the clipped images). Set without undo (SetClippingCommand calls it);
     /// `interactive`: a handle is being dragged, so the view renders at reduced resolution.
-    /// Another volume drops the clipping (it was in the old volume's millimetres).
+    /// Another volume drops the clipping (it was in the old volume's millimetres), and the
+    /// clipping undo steps of the old volume with it (SetClippingCommand).
     [[nodiscard]] const Clipping& clipping() const { return clipping_; }
     void setClipping(const Clipping& clipping, bool interactive = false);
 
@@ -136,6 +139,7 @@ class StudioModel : public QObject {
   private:
     std::shared_ptr<const PreparedVolume> volume_;
     QString volumePath_;
+    quint64 volumeSerial_ = 0;
     bool loading_ = false;
     Camera camera_;
     Clipping clipping_;

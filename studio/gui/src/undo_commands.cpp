@@ -60,10 +60,24 @@ void SetTracksCommand::redo() { timeline_->setTracks(after_); }
 
 SetClippingCommand::SetClippingCommand(StudioModel* model, Clipping before, Clipping after,
                                        const QString& text)
-    : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
+    : QUndoCommand(text),
+      model_(model),
+      volume_(model->volumeSerial()),
+      before_(std::move(before)),
+      after_(std::move(after)) {}
 
-void SetClippingCommand::undo() { model_->setClipping(before_); }
-void SetClippingCommand::redo() { model_->setClipping(after_); }
+bool SetClippingCommand::sameVolume() {
+    if (model_->volumeSerial() == volume_) return true;
+    setObsolete(true);  // QUndoStack deletes an obsolete step after its undo() or redo()
+    return false;
+}
+
+void SetClippingCommand::undo() {
+    if (sameVolume()) model_->setClipping(before_);
+}
+void SetClippingCommand::redo() {
+    if (sameVolume()) model_->setClipping(after_);
+}
 
 SetCameraCommand::SetCameraCommand(RenderController* renders, const Camera& before,
                                    const Camera& after, const QString& text, bool zoomStep)

@@ -83,6 +83,9 @@ class SetTracksCommand : public QUndoCommand {
 };
 
 /// A change of the studio's clipping: a field of the clipping panel or a whole handle drag.
+/// Its clippings are in the millimetres of the volume open when it was made: once another
+/// volume is open, undoing or redoing it changes nothing and drops it from the stack (applying
+/// them to the new volume would crop at meaningless places or fail to render).
 class SetClippingCommand : public QUndoCommand {
   public:
     SetClippingCommand(StudioModel* model, Clipping before, Clipping after, const QString& text);
@@ -90,7 +93,11 @@ class SetClippingCommand : public QUndoCommand {
     void redo() override;
 
   private:
+    /// Whether the volume this step was made for is still open; marks the step obsolete if not.
+    bool sameVolume();
+
     StudioModel* model_;
+    quint64 volume_;
     Clipping before_, after_;
 };
 
