@@ -58,7 +58,8 @@ void TracksTest::initTestCase() {
 }
 
 void TracksTest::init() {
-    // Two keyframes, one segment of 10 frames at 10 fps: the animation runs 0..1 s.
+    // Two keyframes, one segment of 10 frames at 10 fps: the second key at 1 s, and its frame
+    // shows until the video ends at 1.1 s.
     while (!timeline_->keyframes().empty()) timeline_->removeKeyframe(0);
     timeline_->setTracks({});
     timeline_->setFps(10);
@@ -66,7 +67,8 @@ void TracksTest::init() {
         timeline_->addKeyframe(loadTransferFunction(samplePath(name).toStdString()), name);
     timeline_->setSegment(0, {timeline::TweenMethod::Linear, 10});
     window_->renders()->setCamera(Camera{}, false);
-    QCOMPARE(timeline_->end(), 1.0);
+    QCOMPARE(timeline_->keyTimes().back(), 1.0);
+    QCOMPARE(timeline_->end(), 1.1);
 }
 
 void TracksTest::keyTwoCameras() {

@@ -172,7 +172,7 @@ class AppliedTracks : public ::testing::Test {
 
 TEST_F(AppliedTracks, FramesFollowTheTurntableAndTheCut) {
     Animation an = animation();
-    EXPECT_NEAR(0.6, animationEnd(an), 1e-12);  // hold 0.2 + 4 frames of 0.1 s
+    EXPECT_NEAR(0.7, animationEnd(an), 1e-12);  // hold 0.2 + 4 frames + the last's 0.1 s
     an.tracks.camera = turntable(Camera{}, {0, 0, 1}, 0.0, 0.6, 90);
     ClippingKey open, shut;
     open.clipping.planes.push_back(makePlane({1, 0, 0}, 0, "open"));

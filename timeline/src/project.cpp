@@ -119,7 +119,9 @@ std::vector<double> keyTimes(const Animation& a) {
 double animationEnd(const Animation& a) {
     if (a.keyframes.empty()) return 0.0;
     const std::vector<double> t = keyTimes(a);
-    return t.back() + a.keyframes[t.size() - 1].hold;
+    // The last key's frame shows for 1 / fps plus its hold like every key's: the exported
+    // video (the sum of frameDurations) lasts until then, not until that frame starts.
+    return t.back() + a.keyframes[t.size() - 1].hold + 1.0 / a.fps;
 }
 
 namespace {

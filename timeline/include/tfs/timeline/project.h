@@ -83,8 +83,9 @@ struct Animation {
 /// The TF track's key times (seconds): keyframe 0 at 0, then each previous key's time plus its
 /// hold plus its segment's frames / fps (the frame at a key shows for 1 / fps plus the hold).
 std::vector<double> keyTimes(const Animation& animation);
-/// Where the animation ends: the last key's time plus its hold (keys of the other tracks lie
-/// in [0, end]).
+/// Where the animation ends: the last key's time plus its hold plus its frame's 1 / fps, the
+/// length of the exported video (the sum of frameDurations, which the fisheye keeps). Keys of
+/// the other tracks lie in [0, end].
 double animationEnd(const Animation& animation);
 
 /// Sets the angles of every camera given as a named view from `volume`'s patient frame
