@@ -13,9 +13,11 @@
 #include "clipping_panel.h"
 #include "edit_workspace.h"
 #include "gui_test_support.h"
+#include "message_bar.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/render/annotations.h"
 #include "tfs/tf/tf_io.h"
+#include "tfs/timeline/project.h"
 #include "timeline_model.h"
 #include "track_view.h"
 #include "undo_commands.h"
@@ -56,6 +58,7 @@ class ClippingTest : public QObject {
     void draggingACropFaceMovesThatBound();
     void draggingAPlaneHandleMovesThePlane();
     void offTheHandlesTheViewStillTurns();
+    void theStudiosCropIsSavedAndReopened();
     void anotherVolumeDropsTheOldClippingSteps();
     void cleanupTestCase();
 
@@ -257,10 +260,58 @@ void ClippingTest::offTheHandlesTheViewStillTurns() {
     window_->renders()->setCamera(Camera{}, false);
 }
 
+// A crop set in the panel and never keyed: the project keeps it (as a lone clipping key at 0,
+// docs/formats.md) and a fresh window opening the project shows it again.
+void ClippingTest::theStudiosCropIsSavedAndReopened() {
+    TimelineModel* timeline = window_->timeline();
+    while (!timeline->keyframes().empty()) timeline->removeKeyframe(0);
+    timeline->setTracks({});
+    for (const char* name : {"tf/ct-skin.json", "tf/ct-bone.json"})
+        timeline->addKeyframe(loadTransferFunction(samplePath(name).toStdString()), name);
+    window_->model()->setClipping({});
+    ClippingPanel* panel = window_->editWorkspace()->clippingPanel();
+    panel->boxToggle()->setChecked(true);
+    panel->boundBox(0)->setValue(60);
+    panel->boundBox(5)->setValue(120);
+    const Clipping crop = window_->model()->clipping();
+    QVERIFY(crop.box);
+    QCOMPARE(crop.box->bounds[0], 60.0);
+    const QString path = scratch_.filePath("cropped.json");
+    QVERIFY(window_->saveProject(path));
+    const timeline::Animation saved = timeline::loadProject(path.toStdString());
+    QCOMPARE(int(saved.tracks.clipping.size()), 1);
+    QCOMPARE(saved.tracks.clipping[0].time, 0.0);
+    QVERIFY(sameClipping(saved.tracks.clipping[0].clipping, crop));
+
+    MainWindow fresh;
+    fresh.resize(800, 600);
+    fresh.show();
+    QVERIFY(fresh.openProject(path));
+    QVERIFY(waitUntil([&] { return fresh.model()->volume() && !fresh.model()->loading(); }, 60000));
+    QVERIFY(rendersIdle(fresh));
+    QVERIFY(sameClipping(fresh.model()->clipping(), crop));
+    QVERIFY(fresh.timeline()->tracks().clipping.empty());  // the studio's, not a key
+    QVERIFY(fresh.editWorkspace()->clippingPanel()->boxToggle()->isChecked());
+    QCOMPARE(fresh.editWorkspace()->clippingPanel()->boundBox(5)->value(), 120.0);
+    QVERIFY(!fresh.isModified());
+    QCOMPARE(fresh.messageBar()->kind(), MessageBar::Kind::Info);
+
+    // Saving it again writes the same project; without a crop nothing is clipped.
+    const QString again = scratch_.filePath("cropped-again.json");
+    QVERIFY(fresh.saveProject(again));
+    const timeline::Animation resaved = timeline::loadProject(again.toStdString());
+    QCOMPARE(int(resaved.tracks.clipping.size()), 1);
+    QVERIFY(sameClipping(resaved.tracks.clipping[0].clipping, crop));
+    window_->model()->setClipping({});
+    QVERIFY(window_->saveProject(path));
+    QVERIFY(timeline::loadProject(path.toStdString()).tracks.clipping.empty());
+}
+
 // The reported failure: a crop made on the CT head, another volume opened, undo put the CT's crop
 // (in the CT's millimetres, outside the MRI) back and the view failed to render.
 void ClippingTest::anotherVolumeDropsTheOldClippingSteps() {
     StudioModel* model = window_->model();
+    model->setClipping({});
     ClippingPanel* panel = window_->editWorkspace()->clippingPanel();
     window_->tabs()->setCurrentWidget(window_->editWorkspace());
     const QString mri = samplePath("data/mri-brain.nii.gz");

@@ -31,6 +31,8 @@
 #include "render_controller.h"
 #include "studio_model.h"
 #include "tf_panel.h"
+#include "tfs/core/error.h"
+#include "tfs/render/clipping.h"
 #include "tfs/timeline/project.h"
 #include "timeline_model.h"
 #include "timeline_panel.h"
@@ -269,11 +271,32 @@ bool MainWindow::openProject(const QString& path) {
     renders_->renderer()->waitForIdle();
     model_->clearDocument();
     model_->setCamera(animation.camera);
+    // A lone clipping key at 0 is how the studio's own clipping was saved (toAnimation).
+    std::optional<timeline::ClippingKey> clipping;
+    auto& clipKeys = animation.tracks.clipping;
+    if (clipKeys.size() == 1 && clipKeys[0].time == 0.0) {
+        clipping = clipKeys[0];
+        clipKeys.clear();
+    }
     timeline_->setFromAnimation(animation);
     for (const auto& key : animation.keyframes)
         model_->addSource(key.tf, QString::fromStdString(key.label));
     const QString volume = QString::fromStdString(animation.volume.string());
-    if (QFileInfo(volume) != QFileInfo(model_->volumePath())) openVolume(volume);
+    if (QFileInfo(volume) != QFileInfo(model_->volumePath())) {
+        // The clipping is in that volume's millimetres: it waits for it (opening drops any).
+        auto* guard = new QObject(this);
+        auto restore = [this, guard, clipping] {
+            if (model_->loading()) return;  // an error of something else meanwhile
+            model_->disconnect(guard);
+            guard->deleteLater();
+            restoreClipping(clipping);
+        };
+        connect(model_, &StudioModel::volumeChanged, guard, restore);
+        connect(model_, &StudioModel::error, guard, restore);
+        openVolume(volume);
+    } else {
+        restoreClipping(clipping);
+    }
     if (path != recoveryPath()) {
         projectPath_ = path;
         addRecent(path);
@@ -286,6 +309,24 @@ bool MainWindow::openProject(const QString& path) {
     updateTitle();
     tabs_->setCurrentWidget(timelinePanel_);
     return true;
+}
+
+void MainWindow::restoreClipping(const std::optional<timeline::ClippingKey>& key) {
+    if (!key) {
+        model_->setClipping({});
+        return;
+    }
+    try {
+        if (!model_->volume()) throw InputError("no volume is open");
+        validate(key->clipping, model_->volume()->volume(), "the project's clipping");
+        model_->setClipping(key->clipping);
+    } catch (const std::exception& e) {
+        timeline::Tracks tracks = timeline_->tracks();
+        tracks.clipping = {*key};
+        timeline_->setTracks(tracks);
+        messages_->showError(QString::fromStdString(e.what()) +
+                             tr(" (kept on the clipping track)"));
+    }
 }
 
 bool MainWindow::saveProject(const QString& path) {

@@ -4,6 +4,9 @@
 // question before unsaved changes are lost.
 #include <QMainWindow>
 #include <functional>
+#include <optional>
+
+#include "tfs/timeline/tracks.h"
 
 class QMenu;
 class QTabWidget;
@@ -80,6 +83,10 @@ class MainWindow : public QMainWindow {
     /// True when it is fine to go on with `action` (nothing unsaved, saved, or discarded).
     bool maybeSave(const QString& action);
     void updateTitle();
+    /// Gives the open volume a project's own clipping (the lone clipping key at 0 that
+    /// TimelineModel::toAnimation writes for it); none: unclipped. One the volume refuses stays
+    /// on the clipping track, named in the message bar.
+    void restoreClipping(const std::optional<timeline::ClippingKey>& key);
 
     StudioModel* model_;
     TimelineModel* timeline_;

@@ -170,6 +170,10 @@ timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const 
     };
     a.tracks.camera = within(tracks_.camera);
     a.tracks.clipping = within(tracks_.clipping);
+    // The studio's own clipping, while none is keyed, cuts the whole animation like the view:
+    // one key at 0, which the project keeps (MainWindow::openProject takes it back).
+    if (a.tracks.clipping.empty() && studio.clipping().active())
+        a.tracks.clipping.push_back({0.0, studio.clipping(), {}});
     a.tracks.captions = within(tracks_.captions);
     timeline::validate(a, "timeline");
     return a;

@@ -53,7 +53,8 @@ class TimelineModel : public QObject {
     [[nodiscard]] double fisheyeDistortion() const { return fisheyeDistortion_; }
     void setFisheye(int focus, double distortion);
 
-    /// The animation of these keyframes seen through the studio's volume and camera.
+    /// The animation of these keyframes seen through the studio's volume and camera, and
+    /// through its clipping as a lone key at 0 while the clipping track is empty.
     /// Throws InputError (through timeline::validate) when it is not a valid animation.
     [[nodiscard]] timeline::Animation toAnimation(const StudioModel& studio) const;
     /// The options the timeline's and the comparison's tweens run with: the studio's edit
