@@ -6,6 +6,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <numeric>
 
 #include "gui_test_support.h"
 #include "message_bar.h"
@@ -33,6 +34,7 @@ class TracksTest : public QObject {
     void clickingATfKeySelectsItsKeyframe();
     void keyedTracksAreSavedAndReloaded();
     void scrubbingShowsTheTracksAtFullResolution();
+    void theFisheyeWarpsTheAxisLikeTheRuler();
     void cleanupTestCase();
 
   private:
@@ -248,6 +250,36 @@ void TracksTest::scrubbingShowsTheTracksAtFullResolution() {
     const QPoint at(int(std::lround(view_->xOf(frames[8].time))), 2);
     QTest::mouseClick(view_, Qt::LeftButton, {}, at);
     QCOMPARE(panel->scrubber()->value(), 8);
+    timeline_->setFrames({});
+}
+
+// The axis runs in the exported video's time: with a fisheye each frame starts where the
+// duration ruler puts it (the display time before it), and a click there finds its time again.
+void TracksTest::theFisheyeWarpsTheAxisLikeTheRuler() {
+    TimelinePanel* panel = window_->timelinePanel();
+    timeline_->setFrameSize(48);
+    timeline_->setFisheye(1, 3.0);
+    panel->generate();
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    const auto& frames = timeline_->frames();
+    QCOMPARE(int(frames.size()), 11);
+    const std::vector<double> d = timeline_->displayDurations();
+    QCOMPARE(int(d.size()), 11);
+    QVERIFY(d[10] > d[9] && d[9] > d[0]);  // the focus, the last key, shows longest
+    const double total = std::accumulate(d.begin(), d.end(), 0.0);
+    QVERIFY(std::abs(total - timeline_->end()) < 1e-9);
+    const double x0 = view_->xOf(0), x1 = view_->xOf(timeline_->end());
+    double before = 0;
+    for (int j = 0; j < 11; ++j) {
+        const double x = view_->xOf(frames[j].time);
+        QVERIFY2(std::abs(x - (x0 + before / total * (x1 - x0))) < 1e-6,
+                 qPrintable(QString("frame %1 at %2 px").arg(j).arg(x)));
+        QVERIFY(std::abs(view_->timeAt(x) - frames[j].time) < 1e-9);
+        before += d[j];
+    }
+    // Without the warp the axis is even again.
+    timeline_->setFisheye(1, 0.0);
+    QVERIFY(std::abs(view_->xOf(0.5) - (x0 + 0.5 / 1.1 * (x1 - x0))) < 1e-6);
     timeline_->setFrames({});
 }
 

@@ -50,8 +50,10 @@ TrackView::TrackView(TimelineModel* timeline, QUndoStack* undo, QWidget* parent)
            "the playhead. Click elsewhere to move the playhead."));
     auto refresh = [this] {
         if (selRow_ >= 0 && selIndex_ >= count(selRow_)) selRow_ = selIndex_ = -1;
+        updateWarp();
         update();
     };
+    connect(timeline_, &TimelineModel::framesChanged, this, refresh);
     connect(timeline_, &TimelineModel::tracksChanged, this, refresh);
     connect(timeline_, &TimelineModel::keyframesChanged, this, refresh);
     connect(timeline_, &TimelineModel::segmentsChanged, this, refresh);
@@ -78,12 +80,56 @@ double TrackView::span() const { return timeline_->end() > 1e-6 ? timeline_->end
 
 double TrackView::xOf(double seconds) const {
     const double w = std::max(1.0, width() - kLabelWidth - kRight);
-    return kLabelWidth + seconds / span() * w;
+    return kLabelWidth + shown(seconds) / span() * w;
 }
 
 double TrackView::timeAt(double x) const {
     const double w = std::max(1.0, width() - kLabelWidth - kRight);
-    return (x - kLabelWidth) / w * span();
+    return unshown((x - kLabelWidth) / w * span());
+}
+
+void TrackView::updateWarp() {
+    storyEdges_.clear();
+    shownEdges_.clear();
+    const auto& frames = timeline_->frames();
+    if (timeline_->fisheyeDistortion() <= 0 || frames.empty()) return;
+    const std::vector<double> d = timeline_->displayDurations();
+    const double end = timeline_->end();
+    double total = 0;
+    for (double x : d) total += x;
+    if (d.size() != frames.size() || !(total > 0) || frames[0].time != 0.0) return;
+    std::vector<double> story, shownAt;
+    double sum = 0;
+    for (std::size_t j = 0; j < frames.size(); ++j) {
+        story.push_back(frames[j].time);
+        shownAt.push_back(sum / total * end);  // the ruler's proportions on the axis's span
+        sum += d[j];
+    }
+    story.push_back(end);
+    shownAt.push_back(end);
+    // Frames of an older timeline (starts out of order or past the end) warp nothing.
+    for (std::size_t j = 0; j + 1 < story.size(); ++j)
+        if (!(story[j + 1] > story[j]) || !(shownAt[j + 1] > shownAt[j])) return;
+    storyEdges_ = std::move(story);
+    shownEdges_ = std::move(shownAt);
+}
+
+namespace {
+
+// Piecewise linear through (from[j], to[j]); the end pieces extend.
+double through(const std::vector<double>& from, const std::vector<double>& to, double v) {
+    if (from.size() < 2) return v;
+    const auto it = std::upper_bound(from.begin() + 1, from.end() - 1, v);
+    const std::size_t j = std::size_t(it - from.begin()) - 1;
+    return to[j] + (v - from[j]) / (from[j + 1] - from[j]) * (to[j + 1] - to[j]);
+}
+
+}  // namespace
+
+double TrackView::shown(double seconds) const { return through(storyEdges_, shownEdges_, seconds); }
+
+double TrackView::unshown(double videoSeconds) const {
+    return through(shownEdges_, storyEdges_, videoSeconds);
 }
 
 QRectF TrackView::rowRect(int row) const {

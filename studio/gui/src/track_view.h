@@ -7,6 +7,7 @@
 // TF keys do not move here: their times follow from the segments' frames and the holds.
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 #include "track_edit.h"
 
@@ -63,6 +64,13 @@ class TrackView : public QWidget {
     [[nodiscard]] double time(int row, int index) const;
     /// The key drawn within reach of `point`: (row, index), or row -1.
     [[nodiscard]] std::pair<int, int> keyNear(const QPointF& point) const;
+    /// Re-reads the tweened frames' start times and display durations. The axis runs in the
+    /// exported video's time like the duration ruler, so a fisheye warps it too (keys keep
+    /// their times; the frames near the focus get wider). No fisheye or frames: no warp.
+    void updateWarp();
+    /// Animation time (the keys') to video time and back, linear within each frame.
+    [[nodiscard]] double shown(double seconds) const;
+    [[nodiscard]] double unshown(double videoSeconds) const;
 
     TimelineModel* timeline_;
     QUndoStack* undo_;
@@ -73,6 +81,7 @@ class TrackView : public QWidget {
     double pressX_ = 0;
     timeline::Tracks dragStart_;
     std::optional<AnyTrackKey> clipboard_;
+    std::vector<double> storyEdges_, shownEdges_;  ///< frame starts and the end; empty: no warp
 };
 
 }  // namespace tfs::gui
