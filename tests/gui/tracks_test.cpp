@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QtTest>
+#include <numeric>
 
 #include "gui_test_support.h"
 #include "message_bar.h"
@@ -40,6 +41,7 @@ class TracksTest : public QObject {
     void scrubbingShowsTheTracksAtFullResolution();
     void turntableIsOneAction();
     void orbitToAViewReplacesTheKeysInItsWay();
+    void theFisheyeWarpsTheAxisLikeTheRuler();
     void cleanupTestCase();
 
   private:
@@ -65,7 +67,8 @@ void TracksTest::initTestCase() {
 }
 
 void TracksTest::init() {
-    // Two keyframes, one segment of 10 frames at 10 fps: the animation runs 0..1 s.
+    // Two keyframes, one segment of 10 frames at 10 fps: the second key at 1 s, and its frame
+    // shows until the video ends at 1.1 s.
     while (!timeline_->keyframes().empty()) timeline_->removeKeyframe(0);
     timeline_->setTracks({});
     timeline_->setFps(10);
@@ -73,7 +76,8 @@ void TracksTest::init() {
         timeline_->addKeyframe(loadTransferFunction(samplePath(name).toStdString()), name);
     timeline_->setSegment(0, {timeline::TweenMethod::Linear, 10});
     window_->renders()->setCamera(Camera{}, false);
-    QCOMPARE(timeline_->end(), 1.0);
+    QCOMPARE(timeline_->keyTimes().back(), 1.0);
+    QCOMPARE(timeline_->end(), 1.1);
 }
 
 void TracksTest::keyTwoCameras() {
@@ -277,7 +281,7 @@ void TracksTest::turntableIsOneAction() {
     for (int q = 0; q < 3; ++q) QCOMPARE(keys[0].turntable->axis[q], up[q]);
     QCOMPARE(keys[0].turntable->degrees, 360.0);
     // Half way through, the head has turned half way round its superior axis.
-    const Camera half = timeline::cameraAt(keys, 0.625);
+    const Camera half = timeline::cameraAt(keys, (keys[0].time + keys[1].time) / 2);
     const Camera expected = timeline::rotateCamera(keys[0].camera, up, 180.0);
     const auto dirOf = [](const Camera& c) { return makeFrame(c, {0, 0, 0}, 1.0).direction; };
     for (int q = 0; q < 3; ++q) QVERIFY(std::abs(dirOf(half)[q] - dirOf(expected)[q]) < 1e-3);
@@ -312,6 +316,36 @@ void TracksTest::orbitToAViewReplacesTheKeysInItsWay() {
     window_->model()->undoStack()->undo();
     QCOMPARE(int(timeline_->tracks().camera.size()), 1);
     QCOMPARE(timeline_->tracks().camera[0].time, 0.5);
+}
+
+// The axis runs in the exported video's time: with a fisheye each frame starts where the
+// duration ruler puts it (the display time before it), and a click there finds its time again.
+void TracksTest::theFisheyeWarpsTheAxisLikeTheRuler() {
+    TimelinePanel* panel = window_->timelinePanel();
+    timeline_->setFrameSize(48);
+    timeline_->setFisheye(1, 3.0);
+    panel->generate();
+    QVERIFY(waitUntil([&] { return !panel->runner()->running(); }, 60000));
+    const auto& frames = timeline_->frames();
+    QCOMPARE(int(frames.size()), 11);
+    const std::vector<double> d = timeline_->displayDurations();
+    QCOMPARE(int(d.size()), 11);
+    QVERIFY(d[10] > d[9] && d[9] > d[0]);  // the focus, the last key, shows longest
+    const double total = std::accumulate(d.begin(), d.end(), 0.0);
+    QVERIFY(std::abs(total - timeline_->end()) < 1e-9);
+    const double x0 = view_->xOf(0), x1 = view_->xOf(timeline_->end());
+    double before = 0;
+    for (int j = 0; j < 11; ++j) {
+        const double x = view_->xOf(frames[j].time);
+        QVERIFY2(std::abs(x - (x0 + before / total * (x1 - x0))) < 1e-6,
+                 qPrintable(QString("frame %1 at %2 px").arg(j).arg(x)));
+        QVERIFY(std::abs(view_->timeAt(x) - frames[j].time) < 1e-9);
+        before += d[j];
+    }
+    // Without the warp the axis is even again.
+    timeline_->setFisheye(1, 0.0);
+    QVERIFY(std::abs(view_->xOf(0.5) - (x0 + 0.5 / 1.1 * (x1 - x0))) < 1e-6);
+    timeline_->setFrames({});
 }
 
 void TracksTest::cleanupTestCase() { window_.reset(); }

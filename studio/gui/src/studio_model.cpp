@@ -44,6 +44,7 @@ void StudioModel::openVolume(const QString& path, bool keepCamera) {
                 }
                 volume_ = outcome.volume;
                 volumePath_ = path;
+                ++volumeSerial_;
                 clipping_ = {};
                 const Volume& v = volume_->volume();
                 // The view the last volume was turned to means nothing for this one: it opens on
@@ -74,6 +75,7 @@ void StudioModel::openVolume(const QString& path, bool keepCamera) {
 void StudioModel::setVolume(Volume volume, const QString& path) {
     volume_ = std::make_shared<const PreparedVolume>(std::move(volume));
     volumePath_ = path;
+    ++volumeSerial_;
     clipping_ = {};
     emit volumeChanged();
 }
