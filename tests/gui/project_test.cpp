@@ -23,6 +23,7 @@
 #include "segment_table.h"
 #include "source_slot_widget.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/core/views.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/project.h"
 #include "timeline_model.h"
@@ -58,6 +59,7 @@ class ProjectTest : public QObject {
     void savingAddsTheJsonExtension();
     void quittingAsksToo();
     void tracksSurviveSaving();
+    void namedViewsTakeTheirVolumesAngles();
     void cleanupTestCase();
 
   private:
@@ -266,6 +268,52 @@ void ProjectTest::tracksSurviveSaving() {
     const QString plain = scratch_.filePath("plain.json");
     QVERIFY(window_->saveProject(plain));
     QVERIFY(timeline::loadProject(plain.toStdString()).tracks.camera.empty());
+}
+
+// A project written by hand with named views ("view": "left") on an oriented volume: the studio
+// shows the view the CLI renders, and its tweens and exports use the keys' named views too.
+void ProjectTest::namedViewsTakeTheirVolumesAngles() {
+    const QString project = scratch_.filePath("named-views.json");
+    QFile f(project);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    const auto path = [](const char* p) { return samplePath(p).toStdString(); };
+    const std::string text = R"({"version": 2, "volume": ")" + path("data/ct-head-oriented.nhdr") +
+                             R"(", "camera": {"view": "left", "zoom": 1.2}, "size": [64, 64],
+        "fps": 10, "tracks": {"tf": [{"time": 0, "tf": ")" +
+                             path("tf/ct-skin.json") + R"("}, {"time": 1, "tf": ")" +
+                             path("tf/ct-bone.json") +
+                             R"("}], "camera": [{"time": 0, "camera": {"view": "superior"}},
+        {"time": 1, "camera": {"view": "anterior"}}]}})";
+    f.write(text.c_str());
+    f.close();
+    QVERIFY2(window_->openProject(project), qPrintable(window_->messageBar()->text()));
+    StudioModel* model = window_->model();
+    QVERIFY(waitUntil([&] { return !model->loading() && model->volume(); }, 60000));
+    const Volume& volume = model->volume()->volume();
+    QVERIFY(volume.orientationKnown);
+    Camera base;
+    base.zoom = 1.2;
+    const Camera left = viewCamera(volume, NamedView::Left, base);
+    QCOMPARE(model->camera().azimuth, left.azimuth);
+    QCOMPARE(model->camera().elevation, left.elevation);
+    QCOMPARE(model->camera().zoom, 1.2);
+    const timeline::Animation a = window_->timeline()->toAnimation(*model);
+    QCOMPARE(int(a.tracks.camera.size()), 2);
+    const Camera superior = viewCamera(volume, NamedView::Superior, a.tracks.camera[0].camera);
+    QCOMPARE(a.tracks.camera[0].camera.elevation, superior.elevation);
+    QCOMPARE(a.tracks.camera[0].camera.azimuth, superior.azimuth);
+    // Unresolved, both keys would keep the default angles: the two views are 90 degrees apart.
+    const Camera& a0 = a.tracks.camera[0].camera;
+    const Camera& a1 = a.tracks.camera[1].camera;
+    const double apart = std::abs(a0.azimuth - a1.azimuth) + std::abs(a0.elevation - a1.elevation) +
+                         std::abs(a0.roll - a1.roll);
+    QVERIFY2(apart > 45.0, qPrintable(QString("superior %1/%2/%3, anterior %4/%5/%6")
+                                          .arg(a0.azimuth)
+                                          .arg(a0.elevation)
+                                          .arg(a0.roll)
+                                          .arg(a1.azimuth)
+                                          .arg(a1.elevation)
+                                          .arg(a1.roll)));
 }
 
 void ProjectTest::savingAddsTheJsonExtension() {

@@ -32,6 +32,7 @@
 #include "studio_model.h"
 #include "tf_panel.h"
 #include "tfs/core/error.h"
+#include "tfs/core/views.h"
 #include "tfs/render/clipping.h"
 #include "tfs/timeline/project.h"
 #include "timeline_model.h"
@@ -286,16 +287,18 @@ bool MainWindow::openProject(const QString& path) {
     if (QFileInfo(volume) != QFileInfo(model_->volumePath())) {
         // The clipping is in that volume's millimetres: it waits for it (opening drops any).
         auto* guard = new QObject(this);
-        auto restore = [this, guard, clipping] {
+        auto restore = [this, guard, clipping, animation] {
             if (model_->loading()) return;  // an error of something else meanwhile
             model_->disconnect(guard);
             guard->deleteLater();
+            restoreView(animation);
             restoreClipping(clipping);
         };
         connect(model_, &StudioModel::volumeChanged, guard, restore);
         connect(model_, &StudioModel::error, guard, restore);
         openVolume(volume, true);
     } else {
+        restoreView(animation);
         restoreClipping(clipping);
     }
     if (path != recoveryPath()) {
@@ -310,6 +313,15 @@ bool MainWindow::openProject(const QString& path) {
     updateTitle();
     tabs_->setCurrentWidget(timelinePanel_);
     return true;
+}
+
+void MainWindow::restoreView(const timeline::Animation& animation) {
+    // A named view's angles come from the volume's patient frame, known once it is open.
+    if (!animation.view || !model_->volume()) return;
+    const Volume& volume = model_->volume()->volume();
+    model_->setCamera(viewCamera(volume, *animation.view, animation.camera));
+    if (const std::string notice = viewFrameNotice(volume); !notice.empty())
+        messages_->showInfo(QString::fromStdString(notice));
 }
 
 void MainWindow::restoreClipping(const std::optional<timeline::ClippingKey>& key) {

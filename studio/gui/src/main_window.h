@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "tfs/timeline/project.h"
 #include "tfs/timeline/tracks.h"
 
 class QMenu;
@@ -87,6 +88,8 @@ class MainWindow : public QMainWindow {
     /// Gives the open volume a project's own clipping (the lone clipping key at 0 that
     /// TimelineModel::toAnimation writes for it); none: unclipped. One the volume refuses stays
     /// on the clipping track, named in the message bar.
+    /// The project's camera given as a named view, resolved on the open volume.
+    void restoreView(const timeline::Animation& animation);
     void restoreClipping(const std::optional<timeline::ClippingKey>& key);
 
     StudioModel* model_;

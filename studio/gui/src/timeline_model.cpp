@@ -175,6 +175,9 @@ timeline::Animation TimelineModel::toAnimation(const StudioModel& studio) const 
     if (a.tracks.clipping.empty() && studio.clipping().active())
         a.tracks.clipping.push_back({0.0, studio.clipping(), {}});
     a.tracks.captions = within(tracks_.captions);
+    // Named views ("view": "left") of keyframes and camera keys take their angles from the
+    // volume's patient frame, as the CLI resolves them when it loads a project.
+    if (studio.volume()) (void)timeline::resolveNamedViews(a, studio.volume()->volume());
     timeline::validate(a, "timeline");
     return a;
 }
