@@ -114,10 +114,12 @@ float percentileOf(const std::vector<std::size_t>& histogram, std::size_t voxels
 }
 
 // The 99.5th percentile: a few extreme gradients (metal, noise) must not squash the 2D TF axis.
-// Slabs of voxels in parallel; counts merge exactly. `maxG`: the largest magnitude.
-float gradientPercentile(const PreparedVolume::Impl& p, float maxG) {
+// Slabs of voxels in parallel; counts merge exactly. `maxG`: the largest magnitude. The exact
+// layout's (the compact one bins while it codes: computeCodes).
+float gradientPercentile(const render_detail::UninitializedVector<std::array<float, 4>>& voxels,
+                         float maxG) {
     constexpr int kSlabs = 64;
-    const std::size_t n = p.volume.voxelCount();
+    const std::size_t n = voxels.size();
     auto slab = [&](int s) { return std::pair{n * s / kSlabs, n * (s + 1) / kSlabs}; };
     if (maxG <= 0.0f) return 1.0f;
     constexpr int kBins = 4096;
@@ -126,8 +128,7 @@ float gradientPercentile(const PreparedVolume::Impl& p, float maxG) {
         counts[s].assign(kBins, 0);
         const auto [b, e] = slab(s);
         for (std::size_t i = b; i < e; ++i) {
-            const float g = magnitude(render_detail::voxelSample(p, i));
-            ++counts[s][std::min(kBins - 1, static_cast<int>(g / maxG * kBins))];
+            ++counts[s][std::min(kBins - 1, static_cast<int>(magnitude(voxels[i]) / maxG * kBins))];
         }
     });
     std::vector<std::size_t> histogram(kBins, 0);
@@ -163,8 +164,7 @@ float computeCodes(PreparedVolume::Impl& p) {
         h.assign(kFine, 0);
         float largest = 0.0f;
         const auto bin = [&](const std::array<std::int16_t, 4>& c) {
-            const float x = c[1] * scale[1], y = c[2] * scale[2], z = c[3] * scale[3];
-            const float g = std::sqrt(x * x + y * y + z * z);
+            const float g = magnitude(render_detail::decode(0.0f, c, scale));
             largest = std::max(largest, g);
             const float at = g * perBin;
             ++h[at < float(kFine - 1) ? static_cast<int>(at) : kFine - 1];
@@ -217,7 +217,7 @@ float storeGradients(PreparedVolume::Impl& p, VoxelLayout layout) {
             p.voxels[i] = s;
             return s;
         });
-        return gradientPercentile(p, maxG);
+        return gradientPercentile(p.voxels, maxG);
     }
     p.gradientScale = compactScale(v, p.vmin, p.vmax);
     p.codes.resize(v.voxelCount());

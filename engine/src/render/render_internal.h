@@ -175,12 +175,15 @@ inline float fetchValue(const PreparedVolume::Impl& v, const std::array<float, 3
     return fetchValue(v, corner(v, p));
 }
 
-/// Voxel i's value and gradient, in either layout.
+/// A compact voxel's value and decoded gradient (`scale`: Impl::gradientScale), and voxel i's in
+/// either layout.
+inline std::array<float, 4> decode(float value, const std::array<std::int16_t, 4>& code,
+                                   const std::array<float, 4>& scale) {
+    return {value, code[1] * scale[1], code[2] * scale[2], code[3] * scale[3]};
+}
 inline std::array<float, 4> voxelSample(const PreparedVolume::Impl& v, std::size_t i) {
     if (!v.compact()) return v.voxels[i];
-    const auto& c = v.codes[i];
-    return {v.volume.data[i], c[1] * v.gradientScale[1], c[2] * v.gradientScale[2],
-            c[3] * v.gradientScale[3]};
+    return decode(v.volume.data[i], v.codes[i], v.gradientScale);
 }
 
 /// fetch() in the compact layout: the value as fetchValue (the same bits as the exact layout's),

@@ -7,7 +7,7 @@
 namespace tfs::render_detail {
 namespace {
 
-constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kHugePage = kHugePageBytes;
 constexpr std::size_t kHugeFrom = std::size_t(32) << 20;
 
 }  // namespace

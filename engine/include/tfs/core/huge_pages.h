@@ -7,6 +7,9 @@
 
 namespace tfs {
 
+/// The size of a transparent huge page on x86-64 and most ARM64 kernels.
+inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+
 /// Asks the kernel to back the whole 2 MiB pages inside [p, p + bytes) with transparent huge
 /// pages, where it offers them on request (Linux's "madvise" mode). Advice only: no effect on
 /// other systems, below 2 MiB, or when no huge page is free. Call before first writing.
