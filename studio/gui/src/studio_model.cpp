@@ -92,11 +92,16 @@ void StudioModel::setCamera(const Camera& camera) {
 
 void StudioModel::showNamedView(NamedView view) {
     if (!volume_) return;
-    const Volume& v = volume_->volume();
-    Camera c = viewCamera(v, view, camera_);
+    setCamera(namedViewCamera(view));
+    const std::string n = viewFrameNotice(volume_->volume());
+    if (!n.empty()) emit info(QString::fromStdString(n));
+}
+
+Camera StudioModel::namedViewCamera(NamedView view) const {
+    if (!volume_) return camera_;
+    Camera c = viewCamera(volume_->volume(), view, camera_);
     c.panX = c.panY = 0.0;  // a standard view is centred
-    setCamera(c);
-    if (const std::string n = viewFrameNotice(v); !n.empty()) emit info(QString::fromStdString(n));
+    return c;
 }
 
 Camera StudioModel::standardCamera() const {

@@ -76,6 +76,8 @@ class StudioModel : public QObject {
     /// The camera showing the open volume from the named side of the patient (from its patient
     /// frame; the volume axes taken as L, P, S without one), keeping the zoom. No volume: no-op.
     void showNamedView(NamedView view);
+    /// That camera, centred, from the current one; the current camera when no volume is open.
+    [[nodiscard]] Camera namedViewCamera(NamedView view) const;
     /// Back to the open volume's standard view, the one it opened on.
     void resetView();
     /// The view a volume opens on: from the front of the patient (anterior, head up) for a volume

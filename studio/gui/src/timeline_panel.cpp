@@ -373,8 +373,11 @@ void TimelinePanel::addTrackKey(AnyTrackKey key, const QString& text) {
             tr("%1 at %2 s: %3").arg(text).arg(t, 0, 'f', 2).arg(QString::fromStdString(why)));
         return;
     }
-    studio_->undoStack()->push(new SetTracksCommand(timeline_, timeline_->tracks(), after,
-                                                    tr("%1 at %2 s").arg(text).arg(t, 0, 'f', 2)));
+    pushTracks(after, tr("%1 at %2 s").arg(text).arg(t, 0, 'f', 2));
+}
+
+void TimelinePanel::pushTracks(const timeline::Tracks& after, const QString& text) {
+    studio_->undoStack()->push(new SetTracksCommand(timeline_, timeline_->tracks(), after, text));
 }
 
 void TimelinePanel::keyCamera() {
@@ -397,9 +400,7 @@ void TimelinePanel::addTurntable() {
     if (!gui::addTurntable(after, studio_->camera(), superiorAxis(studio_->volume()->volume()), t0,
                            t1, why))
         return emit studio_->error(tr("Turntable: %1").arg(QString::fromStdString(why)));
-    studio_->undoStack()->push(
-        new SetTracksCommand(timeline_, timeline_->tracks(), after,
-                             tr("Turntable %1-%2 s").arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2)));
+    pushTracks(after, tr("Turntable %1-%2 s").arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2));
 }
 
 void TimelinePanel::addOrbitTo(NamedView view) {
@@ -407,14 +408,10 @@ void TimelinePanel::addOrbitTo(NamedView view) {
     timeline::Tracks after = timeline_->tracks();
     std::string why;
     const double t0 = tracks_->playhead(), t1 = timeline_->end();
-    const Camera from = studio_->camera();
-    Camera to = viewCamera(studio_->volume()->volume(), view, from);
-    to.panX = to.panY = 0.0;  // a standard view is centred, as the view buttons show it
-    if (!addOrbit(after, from, to, t0, t1, why))
+    if (!addOrbit(after, studio_->camera(), studio_->namedViewCamera(view), t0, t1, why))
         return emit studio_->error(tr("Orbit: %1").arg(QString::fromStdString(why)));
-    studio_->undoStack()->push(new SetTracksCommand(
-        timeline_, timeline_->tracks(), after,
-        tr("Orbit to %1 %2-%3 s").arg(toString(view)).arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2)));
+    pushTracks(after,
+               tr("Orbit to %1 %2-%3 s").arg(toString(view)).arg(t0, 0, 'f', 2).arg(t1, 0, 'f', 2));
 }
 
 TimelinePanel::~TimelinePanel() {

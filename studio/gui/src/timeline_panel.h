@@ -94,6 +94,8 @@ class TimelinePanel : public QWidget {
     void addTrackKey(AnyTrackKey key, const QString& text);
 
     void rebuildKeyframes();
+    /// The tracks replaced by `after` as one undo step named `text`.
+    void pushTracks(const timeline::Tracks& after, const QString& text);
     /// Shows the model's size, rate, fisheye (focus = the selected keyframe) and hold.
     void showSettings();
     void renderThumbnails();
