@@ -57,6 +57,8 @@ void renderPlain(benchmark::State& state) {
     const tfs::EditProblem problem(*fixture().volume, fuseRequest("edge+visibility"));
     const tfs::Lut lut = candidate(problem);
     for (auto _ : state) benchmark::DoNotOptimize(problem.cache().render(lut, 1));
+    state.counters["cached_samples"] = double(problem.cache().sampleCount());
+    state.counters["cache_MiB"] = double(problem.cache().bytes()) / (1 << 20);
 }
 
 void renderVisibility(benchmark::State& state) {
@@ -65,6 +67,27 @@ void renderVisibility(benchmark::State& state) {
     tfs::VisibleWeights visible;
     for (auto _ : state)
         benchmark::DoNotOptimize(problem.cache().render(lut, 1, problem.attribution(), visible));
+}
+
+// A batch of `state.range(0)` candidates (weights around the one above) in one pass over the
+// cache, with visibility as the search renders them; time per batch, and per candidate.
+void renderBatch(benchmark::State& state) {
+    const tfs::EditProblem problem(*fixture().volume, fuseRequest("edge+visibility"));
+    const auto encoding = tfs::makeEncoding({fixture().skin, fixture().bone});
+    std::vector<tfs::Lut> luts;
+    for (int i = 0; i < state.range(0); ++i)
+        luts.push_back(
+            tfs::buildLut(encoding->linearTf(std::vector<double>{0.1 + 0.02 * i, 1.0 - 0.03 * i}),
+                          problem.domain()));
+    std::vector<const tfs::Lut*> batch;
+    for (const auto& l : luts) batch.push_back(&l);
+    std::vector<tfs::VisibleWeights> visible;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(
+            problem.cache().renderBatch(batch, 1, problem.attribution(), &visible));
+    state.counters["per_candidate_ms"] = benchmark::Counter(
+        double(state.range(0)) * 1e-3,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void metric(benchmark::State& state, const std::string& name, bool prepareOnly) {
@@ -99,6 +122,13 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("render/plain", renderPlain)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("render/visibility", renderVisibility)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("render/batch", renderBatch)
+        ->Arg(1)
+        ->Arg(4)
+        ->Arg(8)
+        ->Arg(12)
+        ->Arg(16)
         ->Unit(benchmark::kMillisecond);
     for (const char* name : {"contour", "edge"}) {
         benchmark::RegisterBenchmark((std::string("prepare-target/") + name).c_str(), metric,

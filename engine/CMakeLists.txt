@@ -5,6 +5,10 @@ tfs_add_module(text PUBLIC_DEPS tfs_core PRIVATE_DEPS Freetype::Freetype)
 tfs_add_module(tf PUBLIC_DEPS tfs_core PRIVATE_DEPS nlohmann_json::nlohmann_json)
 tfs_add_module(io PUBLIC_DEPS tfs_core PRIVATE_DEPS ${VTK_LIBRARIES} gdcmMSFF ZLIB::ZLIB)
 tfs_add_module(render PUBLIC_DEPS tfs_core tfs_tf tfs_text)
+# A batch of LUTs through the ray cache must give each LUT's image to the bit, so no lane may
+# fuse a multiply and an add where another does not (GCC contracts by default where FMA exists,
+# e.g. under -march=native).
+target_compile_options(tfs_render PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 tfs_add_module(similarity PUBLIC_DEPS tfs_core PRIVATE_DEPS opencv_core opencv_imgproc)
 tfs_add_module(optimize PUBLIC_DEPS tfs_core)
 tfs_add_module(selection PUBLIC_DEPS tfs_core tfs_render tfs_tf PRIVATE_DEPS opencv_core opencv_imgproc)

@@ -6,6 +6,7 @@
 #include "phantoms.h"
 #include "render_helpers.h"
 #include "tfs/core/error.h"
+#include "tfs/render/visibility.h"
 #include "tfs/tf/lut.h"
 
 namespace tfs {
@@ -84,6 +85,50 @@ TEST_F(RayCacheTest, SingleThreadedRenderEqualsParallelRender) {
     const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, false));
     const auto tf = test::bandTf(300, 700, 100, 0.2, {0.9f, 0.6f, 0.5f});
     EXPECT_EQ(cache.render(tf, 1).rgb, cache.render(tf, 2).rgb);
+}
+
+// The batch renders every LUT as a render of it alone would, to the bit: the search scores
+// populations through it, so a fixed seed's result must not depend on how candidates are
+// grouped. Sizes 1, 3, 4, 6 and 11 use the scalar kernel, the 4-lane and the 8-lane ones, and a
+// batch split over two passes; the TFs include an opaque one (its rays terminate while the
+// others' go on) and a transparent one.
+TEST_F(RayCacheTest, BatchRendersEachLutAsItsOwnRenderDoes) {
+    Camera c;
+    c.azimuth = 30;
+    c.elevation = 20;
+    const LutDomain domain = vol.lutDomain(settings, false);
+    const RayCache cache(vol, c, settings, domain);
+    std::vector<Lut> luts;
+    for (int i = 0; i < 11; ++i) {
+        const double lo = 100 + 150 * i;
+        luts.push_back(buildLut(i == 3   ? test::stepTf(1000, 1400, 1.0, {1, 1, 1})
+                                : i == 7 ? test::bandTf(5000, 6000, 100, 0.5, {1, 0, 0})
+                                         : test::bandTf(lo, lo + 500, 100, 0.05 + 0.04 * i,
+                                                        {0.9f, 0.6f - 0.05f * i, 0.5f}),
+                                domain));
+    }
+    const VisibilityAttribution attribution = makeAttribution({luts[0], luts[3]});
+    for (const std::size_t n : {1u, 3u, 4u, 6u, 11u}) {
+        std::vector<const Lut*> batch;
+        for (std::size_t i = 0; i < n; ++i) batch.push_back(&luts[i]);
+        const VisibilityAttribution none;
+        const auto plain = cache.renderBatch(batch, 1, none, nullptr);
+        std::vector<VisibleWeights> visible;
+        const auto seen = cache.renderBatch(batch, 2, attribution, &visible);
+        ASSERT_EQ(plain.size(), n);
+        ASSERT_EQ(visible.size(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            SCOPED_TRACE("batch of " + std::to_string(n) + ", LUT " + std::to_string(i));
+            EXPECT_EQ(plain[i].rgb, cache.render(luts[i], 1).rgb);
+            VisibleWeights alone;
+            EXPECT_EQ(seen[i].rgb, cache.render(luts[i], 1, attribution, alone).rgb);
+            EXPECT_EQ(visible[i].values, alone.values);
+            EXPECT_EQ(visible[i].step, alone.step);
+        }
+    }
+    // The transparent TF's image is the background alone; the opaque one's is not.
+    EXPECT_EQ(cache.render(luts[7], 1).rgb, Image(settings.width, settings.height).rgb);
+    EXPECT_NE(cache.render(luts[3], 1).rgb, cache.render(luts[7], 1).rgb);
 }
 
 TEST_F(RayCacheTest, RejectsALutOnAnotherDomain) {

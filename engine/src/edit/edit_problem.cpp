@@ -256,7 +256,30 @@ EditProblem::Evaluation EditProblem::evaluate(const Lut& lut, int threads, Image
     const bool measure = !m.attribution.empty() && (m.spec.visibility || visibleOut);
     Image image = measure ? m.cache->render(lut, threads, m.attribution, visible)
                           : m.cache->render(lut, threads);
-    const auto value = m.energy->evaluate(image, measure ? &visible : nullptr);
+    Evaluation e = score(lut, image, measure ? &visible : nullptr);
+    if (imageOut) *imageOut = std::move(image);
+    return e;
+}
+
+std::vector<EditProblem::Evaluation> EditProblem::evaluateBatch(
+    std::span<const Lut* const> luts, std::vector<VisibleWeights>* scratch) const {
+    const Impl& m = *impl_;
+    const bool measure = !m.attribution.empty() && m.spec.visibility;
+    std::vector<VisibleWeights> local;
+    std::vector<VisibleWeights>& visible = scratch ? *scratch : local;
+    const VisibilityAttribution none;
+    const auto images = m.cache->renderBatch(luts, 1, measure ? m.attribution : none, &visible);
+    std::vector<Evaluation> out;
+    out.reserve(luts.size());
+    for (std::size_t i = 0; i < luts.size(); ++i)
+        out.push_back(score(*luts[i], images[i], measure ? &visible[i] : nullptr));
+    return out;
+}
+
+EditProblem::Evaluation EditProblem::score(const Lut& lut, const Image& image,
+                                           const VisibleWeights* visible) const {
+    const Impl& m = *impl_;
+    const auto value = m.energy->evaluate(image, visible);
     Evaluation e;
     e.image = value.image;
     e.visibility = value.visibility;
@@ -270,7 +293,6 @@ EditProblem::Evaluation EditProblem::evaluate(const Lut& lut, int threads, Image
         e.coherence = m.request.coherenceWeight * sum / double(m.coherenceReference.size());
     }
     e.energy = e.image + e.visibility + e.smoothness + e.coherence;
-    if (imageOut) *imageOut = std::move(image);
     return e;
 }
 

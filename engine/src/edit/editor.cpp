@@ -62,10 +62,23 @@ LinearBaseline linearBaseline(EditProblem& problem, int requestedSteps, int thre
             w[k] = double(index % steps) / (steps - 1);
         return w;
     };
+    // In batches, one render pass each (EditProblem::evaluateBatch), spread over the workers.
+    const long per = RayCache::kBatch;
+    const long chunks = (grid + per - 1) / per;
     parallelFor(threads, threads, [&](int worker) {
-        for (long i = worker; i < grid; i += threads) {
-            buildLut(encoding.linearTf(weightsOf(i)), domain, scratch[worker]);
-            gridEnergy[i] = problem.evaluate(scratch[worker]).energy;
+        std::vector<Lut> luts(per);
+        std::vector<const Lut*> batch;
+        std::vector<VisibleWeights> visible;
+        for (long c = worker; c < chunks; c += threads) {
+            batch.clear();
+            for (long i = c * per; i < std::min(grid, (c + 1) * per); ++i) {
+                Lut& lut = luts[i - c * per];
+                buildLut(encoding.linearTf(weightsOf(i)), domain, lut);
+                batch.push_back(&lut);
+            }
+            const auto values = problem.evaluateBatch(batch, &visible);
+            for (std::size_t k = 0; k < values.size(); ++k)
+                gridEnergy[c * per + long(k)] = values[k].energy;
         }
     });
     evaluations = grid;
@@ -175,6 +188,21 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     search.energy = [&](std::span<const double> genome, int worker) {
         buildLut(encoding.decode(genome), problem.domain(), scratch[worker]);
         return problem.evaluate(scratch[worker]).energy;
+    };
+    // The search's candidates go through the ray cache kBatch at a time: a translucent
+    // candidate streams the whole cache, so one pass for several is most of the saving.
+    std::vector<std::vector<Lut>> batchLuts(threads, std::vector<Lut>(RayCache::kBatch));
+    std::vector<std::vector<VisibleWeights>> batchVisible(threads);
+    search.batch = RayCache::kBatch;
+    search.energies = [&](std::span<const std::span<const double>> genomes, std::span<double> out,
+                          int worker) {
+        std::vector<const Lut*> batch;
+        for (std::size_t i = 0; i < genomes.size(); ++i) {
+            buildLut(encoding.decode(genomes[i]), problem.domain(), batchLuts[worker][i]);
+            batch.push_back(&batchLuts[worker][i]);
+        }
+        const auto values = problem.evaluateBatch(batch, &batchVisible[worker]);
+        for (std::size_t i = 0; i < values.size(); ++i) out[i] = values[i].energy;
     };
     OptimizerSettings settings = req.optimizerSettings;
     settings.threads = threads;

@@ -51,19 +51,43 @@ std::vector<double> Evaluator::evaluate(const std::vector<Genome>& genomes) {
         if (inserted) pending.push_back(i);
     }
 
-    // One body per worker, each claiming genomes from a shared counter, so that `worker` is
-    // unique among concurrent calls. Which worker evaluates which genome varies; results do not.
-    const int workers = std::min(threads_, static_cast<int>(pending.size()));
+    // Work comes in chunks (one genome each without a batch energy), claimed from a shared
+    // counter by one body per worker, so that `worker` is unique among concurrent calls. With a
+    // batch energy the chunks are as even as the batch size allows and a multiple of the workers
+    // in number, so no worker idles while another finishes a last full batch. Which worker
+    // evaluates which genome varies; results do not.
+    const int p = static_cast<int>(pending.size());
+    const bool batched = problem_.energies && problem_.batch > 1;
+    const int workers = std::min(threads_, p);
+    int chunks = p;
+    if (batched && workers > 0) {
+        const int per = workers * problem_.batch;
+        chunks = std::min(p, workers * ((p + per - 1) / per));
+    }
     std::atomic<int> next{0};
     std::atomic<bool> failed{false};
     parallelFor(workers, workers, [&](int worker) {
+        std::vector<std::span<const double>> batch;
+        std::vector<double> out;
         while (!failed.load(std::memory_order_relaxed)) {
-            const int k = next.fetch_add(1, std::memory_order_relaxed);
-            if (k >= static_cast<int>(pending.size())) return;
-            const int i = pending[k];
+            const int c = next.fetch_add(1, std::memory_order_relaxed);
+            if (c >= chunks) return;
+            const int first = int(std::int64_t(c) * p / chunks);
+            const int last = int(std::int64_t(c + 1) * p / chunks);
             try {
-                const double e = problem_.energy(genomes[i], worker);
-                energies[i] = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+                if (batched) {
+                    batch.clear();
+                    for (int k = first; k < last; ++k) batch.emplace_back(genomes[pending[k]]);
+                    out.assign(batch.size(), 0.0);
+                    problem_.energies(batch, out, worker);
+                    for (int k = first; k < last; ++k) energies[pending[k]] = out[k - first];
+                } else {
+                    for (int k = first; k < last; ++k)
+                        energies[pending[k]] = problem_.energy(genomes[pending[k]], worker);
+                }
+                for (int k = first; k < last; ++k)
+                    if (std::isnan(energies[pending[k]]))
+                        energies[pending[k]] = std::numeric_limits<double>::infinity();
             } catch (...) {
                 failed = true;
                 throw;

@@ -81,6 +81,7 @@ void validateProblem(const Problem& problem, const OptimizerSettings& settings) 
         }
     }
     if (!problem.energy) reject("no energy function");
+    if (problem.batch < 1) reject("a batch of " + str(problem.batch) + " genomes (at least 1)");
     if (problem.seeds.size() > static_cast<std::size_t>(s.population)) {
         reject(str(problem.seeds.size()) + " seeds do not fit a population of " +
                str(s.population));

@@ -4,6 +4,7 @@
 // source images. runEdit minimises it; the metric validity suite (validity.h) ranks candidate
 // TFs and images with it, so both judge exactly the same energy.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "tfs/edit/edit.h"
@@ -41,6 +42,12 @@ class EditProblem {
     /// the optional pointers. Thread-safe.
     Evaluation evaluate(const Lut& lut, int threads = 1, Image* image = nullptr,
                         VisibleWeights* visible = nullptr) const;
+    /// Evaluations of several LUTs, each exactly what evaluate(*luts[i]) gives, with their
+    /// images rendered in one pass per RayCache::kBatch (the search's inner loop). `scratch`
+    /// (optional) keeps the visibility buffers between calls. Thread-safe with a scratch per
+    /// thread.
+    [[nodiscard]] std::vector<Evaluation> evaluateBatch(
+        std::span<const Lut* const> luts, std::vector<VisibleWeights>* scratch = nullptr) const;
     /// The image terms of an image no TF made (noise, a shifted copy): the object-space parts
     /// are 0. Throws InputError for an image of another size.
     [[nodiscard]] Evaluation evaluateImage(const Image& image) const;
@@ -67,6 +74,7 @@ class EditProblem {
     [[nodiscard]] const std::vector<std::string>& notes() const;
 
   private:
+    Evaluation score(const Lut& lut, const Image& image, const VisibleWeights* visible) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -27,6 +27,13 @@ struct Problem {
     /// two concurrent calls share it, so callers can keep per-thread scratch such as a render
     /// buffer. A NaN energy counts as +infinity (the worst).
     std::function<double(std::span<const double> genome, int worker)> energy;
+    /// Optional: the energies of up to `batch` genomes in one call, each exactly what `energy`
+    /// gives it (e.g. one pass of a renderer for all of them), under the same rules. When set,
+    /// workers take genomes `batch` at a time at most, so results stay those of `energy`.
+    std::function<void(std::span<const std::span<const double>> genomes, std::span<double> out,
+                       int worker)>
+        energies;
+    int batch = 1;
     /// Genomes put into the initial population as they are (e.g. the best linear combination of
     /// the source TFs), so the result is never worse than the best of them.
     std::vector<std::vector<double>> seeds;

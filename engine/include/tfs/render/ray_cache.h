@@ -4,6 +4,7 @@
 // candidate TF can make visible are dropped; each new TF then costs lookups and compositing only.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "tfs/render/renderer.h"
@@ -34,6 +35,15 @@ class RayCache {
                                const VisibilityAttribution& attribution,
                                VisibleWeights& visible) const;
     static constexpr int kMaxVisibilitySources = 8;
+    /// Renders several LUTs, each as render(*luts[i], threads, attribution, visible[i]) would, bit
+    /// for bit, but in one pass over the cache per kBatch of them: a translucent candidate
+    /// streams the whole cache, which costs more than compositing it. An attribution with
+    /// sources > 0 asks for `visible` (resized to one per LUT). Throws Error as render, and for
+    /// visibility asked for without `visible`.
+    [[nodiscard]] std::vector<Image> renderBatch(std::span<const Lut* const> luts, int threads,
+                                                 const VisibilityAttribution& attribution,
+                                                 std::vector<VisibleWeights>* visible) const;
+    static constexpr int kBatch = 16;
     /// Builds the LUT from a TF on the cache's domain, then renders.
     [[nodiscard]] Image render(const TransferFunction& tf, int threads = 0) const;
 
