@@ -73,47 +73,77 @@ struct EdgePoint {
 // The credit of a target gradient against a source edge's: their ratio, capped at 1. The 1
 // grey level per pixel added to both keeps a faint edge from being matched by nothing and an
 // identical image at exactly 1.
-inline float credit(float target, float source) {
-    return std::min(1.0f, (target + 1.0f) / (source + 1.0f));
+// `denominator` is the source's strength + 1.
+inline float credit(float target, float denominator) {
+    return std::min(1.0f, (target + 1.0f) / denominator);
 }
 
-// Mean credit of the points displaced by (dx, dy) against the target's window maxima; points
-// displaced off the image do not count.
-double meanCredit(const std::vector<EdgePoint>& points, const cv::Mat& maximum, int dx, int dy) {
-    double sum = 0;
-    std::size_t n = 0;
+// The source's edge points displaced by one offset, those still on the image: where they land
+// in the target's (continuous) maxima and their credit's denominator, strength + 1.
+struct ShiftedPoints {
+    std::vector<std::uint32_t> index;
+    std::vector<float> denominator;
+};
+
+ShiftedPoints shift(const std::vector<EdgePoint>& points, int width, int height, int dx, int dy) {
+    ShiftedPoints out;
     for (const EdgePoint& p : points) {
         const int x = p.x + dx, y = p.y + dy;
-        if (x < 0 || y < 0 || x >= maximum.cols || y >= maximum.rows) continue;
-        sum += credit(maximum.at<float>(y, x), p.strength);
-        ++n;
+        if (x < 0 || y < 0 || x >= width || y >= height) continue;
+        out.index.push_back(static_cast<std::uint32_t>(y * width + x));
+        out.denominator.push_back(p.strength + 1.0f);
     }
-    return n > 0 ? sum / double(n) : 0.0;
+    return out;
 }
 
-double chanceCredit(const std::vector<EdgePoint>& points, const cv::Mat& maximum, double scale) {
+// The scored offsets: none first, then the eight chance offsets.
+std::vector<ShiftedPoints> shiftAll(const std::vector<EdgePoint>& points, int width, int height,
+                                    double scale) {
     const int d = static_cast<int>(std::lround(kChanceOffset * scale));
-    const int offsets[8][2] = {{d, 0}, {-d, 0},  {0, d},  {0, -d},
+    const int offsets[9][2] = {{0, 0}, {d, 0},   {-d, 0}, {0, d}, {0, -d},
                                {d, d}, {-d, -d}, {d, -d}, {-d, d}};
+    std::vector<ShiftedPoints> out;
+    for (const auto& o : offsets) out.push_back(shift(points, width, height, o[0], o[1]));
+    return out;
+}
+
+// Mean credit of displaced points against the target's window maxima. Four partial sums keep
+// the divider busy where one sum waited on each addition; the order cannot change the result:
+// credits are floats in [2^-8, 1] (a grey gradient here is at most 181), so any sum of up to
+// 2^21 of them (1080p) is exact in double.
+double meanCredit(const ShiftedPoints& points, const cv::Mat& maximum) {
+    const float* m = maximum.ptr<float>();
+    const std::uint32_t* index = points.index.data();
+    const float* denominator = points.denominator.data();
+    const std::size_t n = points.index.size();
+    double sum[4] = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int k = 0; k < 4; ++k) sum[k] += credit(m[index[i + k]], denominator[i + k]);
+    for (; i < n; ++i) sum[0] += credit(m[index[i]], denominator[i]);
+    return n > 0 ? ((sum[0] + sum[1]) + (sum[2] + sum[3])) / double(n) : 0.0;
+}
+
+double chanceCredit(const std::vector<ShiftedPoints>& shifted, const cv::Mat& maximum) {
     double sum = 0;
-    for (const auto& o : offsets) sum += meanCredit(points, maximum, o[0], o[1]);
+    for (std::size_t o = 1; o < shifted.size(); ++o) sum += meanCredit(shifted[o], maximum);
     return sum / 8.0;
 }
 
 class EdgeSource final : public PreparedSource {
   public:
-    EdgeSource(int w, int h, std::size_t maskPixels, std::vector<EdgePoint> points,
-               double ownChance, double contourWeight, cv::Mat smoothed, cv::Mat mask,
-               double contrast, std::string problem)
-        : PreparedSource(w, h, maskPixels, points.size(), std::move(problem)),
-          points(std::move(points)),
+    EdgeSource(int w, int h, std::size_t maskPixels, std::size_t points,
+               std::vector<ShiftedPoints> shifted, double ownChance, double contourWeight,
+               cv::Mat smoothed, cv::Mat mask, double contrast, std::string problem)
+        : PreparedSource(w, h, maskPixels, points, std::move(problem)),
+          shifted(std::move(shifted)),
           ownChance(ownChance),
           contourWeight(contourWeight),
           smoothed(std::move(smoothed)),
           mask(std::move(mask)),
           contrast(contrast) {}
-    const std::vector<EdgePoint> points;
-    const double ownChance;      ///< chance credit of the source against itself
+    const std::vector<ShiftedPoints> shifted;  ///< per scored offset (shiftAll)
+    const double ownChance;                    ///< chance credit of the source against itself
     const double contourWeight;  ///< the edge term's share; the appearance term gets the rest
     const cv::Mat smoothed;
     const cv::Mat mask;     ///< empty = the whole image
@@ -158,8 +188,9 @@ class EdgeMetric final : public SimilarityMetric {
                     points.push_back({x, y, strength.at<float>(y, x)});
         const std::size_t maskPixels =
             mask != nullptr ? mask->count() : static_cast<std::size_t>(image.width) * image.height;
+        std::vector<ShiftedPoints> shifted = shiftAll(points, image.width, image.height, scale);
         const double ownChance =
-            points.empty() ? 0.0 : chanceCredit(points, windowMaximum(magnitude, scale, 2), scale);
+            points.empty() ? 0.0 : chanceCredit(shifted, windowMaximum(magnitude, scale, 2));
         // A closed contour around the whole mask is ~3.5 sqrt(area) long: a source with that much
         // contour is judged by it alone, one with none by its appearance alone.
         const double contourWeight =
@@ -174,8 +205,8 @@ class EdgeMetric final : public SimilarityMetric {
         if (contourWeight < 1.0 && contrast < 1.0)
             problem = "source image is blank (the background) inside its mask";
         return std::make_unique<EdgeSource>(
-            image.width, image.height, maskPixels, std::move(points), ownChance, contourWeight,
-            std::move(smoothed), std::move(maskMat), contrast, std::move(problem));
+            image.width, image.height, maskPixels, points.size(), std::move(shifted), ownChance,
+            contourWeight, std::move(smoothed), std::move(maskMat), contrast, std::move(problem));
     }
 
     std::unique_ptr<PreparedTarget> doPrepareTarget(const Image& image) const override {
@@ -192,9 +223,8 @@ class EdgeMetric final : public SimilarityMetric {
         const auto& target = ownPrepared<EdgeTarget>(preparedTarget);
         double contour = 0.0;
         if (source.contourWeight > 0.0) {
-            const double scale = scaleOf(source.width(), source.height());
-            const double raw = meanCredit(source.points, target.maximum, 0, 0);
-            const double chance = chanceCredit(source.points, target.maximum, scale);
+            const double raw = meanCredit(source.shifted[0], target.maximum);
+            const double chance = chanceCredit(source.shifted, target.maximum);
             // Kappa: credit above chance over the room the target leaves above chance, so a
             // target holding the source's contours and more (a fused image) still scores 1. A
             // target dense with gradients everywhere leaves almost no room; that room is floored
