@@ -7,6 +7,10 @@
 #include "test_paths.h"
 #include "tfs/core/error.h"
 #include "tfs/core/mask_ops.h"
+#include "tfs/edit/edit_problem.h"
+#include "tfs/edit/tf_encoding.h"
+#include "tfs/render/ray_cache.h"
+#include "tfs/tf/lut.h"
 #include "tfs/tf/tf_io.h"
 
 namespace tfs {
@@ -56,6 +60,56 @@ class EditTest : public ::testing::Test {
         return s;
     }
 };
+
+// The search scores candidates in batches: each batched evaluation is the single one, to the
+// bit, whatever the batch's size (one pass, or several passes for more than RayCache::kBatch).
+TEST_F(EditTest, BatchedEvaluationsAreTheSingleOnes) {
+    EditRequest r = request();
+    r.operations.push_back({EditOp::Fuse, {source("A", kA, 1.0), source("B", kB, 0.5)}});
+    const EditProblem problem(volume, r);
+    const auto encoding = makeEncoding(problem.distinctTfs());
+    std::vector<Lut> luts;
+    for (int i = 0; i < RayCache::kBatch + 3; ++i) {
+        const std::vector<double> w{(i % 5) / 4.0, (i % 7) / 6.0};
+        luts.push_back(buildLut(encoding->linearTf(w), problem.domain()));
+    }
+    for (const std::size_t n : {std::size_t(1), std::size_t(5), luts.size()}) {
+        std::vector<const Lut*> batch;
+        for (std::size_t i = 0; i < n; ++i) batch.push_back(&luts[i]);
+        const auto values = problem.evaluateBatch(batch);
+        ASSERT_EQ(values.size(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto single = problem.evaluate(luts[i]);
+            EXPECT_EQ(values[i].energy, single.energy) << n << " " << i;
+            EXPECT_EQ(values[i].similarity, single.similarity) << n << " " << i;
+            EXPECT_EQ(values[i].visibility, single.visibility) << n << " " << i;
+        }
+    }
+    // Not all candidates alike, or the comparison above proves little.
+    EXPECT_NE(problem.evaluate(luts[1]).energy, problem.evaluate(luts[2]).energy);
+}
+
+// A run of edits from one view (a tween's in-betweens) casts its rays once and gets what edits
+// casting their own give; another view gets its own cache.
+TEST_F(EditTest, EditsFromOneViewShareTheirRayCache) {
+    EditRequest r = request();
+    r.optimizerSettings.maxGenerations = 5;
+    RayCacheStore store;
+    std::vector<std::pair<double, double>> weights{{1.0, 0.5}, {0.3, 1.0}};
+    for (const auto& [a, b] : weights) {
+        EditRequest q = r;
+        q.operations.push_back({EditOp::Blend, {source("A", kA, a), source("B", kB, b)}});
+        const EditResult own = runEdit(volume, q);
+        const EditResult shared = runEdit(volume, q, {}, {}, &store);
+        EXPECT_EQ(shared.energy, own.energy);
+        EXPECT_EQ(serializeTransferFunction(shared.tf), serializeTransferFunction(own.tf));
+    }
+    EXPECT_EQ(store.builds(), 1);
+    r.camera.azimuth = 40;
+    r.operations.push_back({EditOp::Blend, {source("A", kA, 1.0), source("B", kB, 1.0)}});
+    (void)runEdit(volume, r, {}, {}, &store);
+    EXPECT_EQ(store.builds(), 2);
+}
 
 TEST_F(EditTest, FusingTwoMaterialsShowsBoth) {
     EditRequest r = request();

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include "tfs/core/error.h"
@@ -48,6 +50,36 @@ TEST(Evaluator, RemembersOnlyThePreviousBatch) {
     ev.evaluate({{0.1, 0.1}});  // last seen two batches ago: evaluated again
     EXPECT_EQ(ev.evaluations(), 4);
     EXPECT_EQ(calls.load(), 4);
+}
+
+// A batch energy (the renderer's one pass for several candidates) replaces the single one, in
+// chunks of at most `batch`, as even as they can be and a multiple of the workers in number.
+TEST(Evaluator, BatchEnergyTakesEvenChunksAndGivesTheSameEnergies) {
+    std::atomic<int> singles{0};
+    Problem p = countingProblem(singles);
+    std::mutex m;
+    std::vector<std::size_t> chunks;
+    p.batch = 4;
+    p.energies = [&](std::span<const std::span<const double>> genomes, std::span<double> out, int) {
+        {
+            const std::lock_guard<std::mutex> lock(m);
+            chunks.push_back(genomes.size());
+        }
+        for (std::size_t i = 0; i < genomes.size(); ++i)
+            out[i] = genomes[i][0] + 10.0 * genomes[i][1];
+    };
+    std::vector<std::vector<double>> genomes;
+    for (int i = 0; i < 10; ++i) genomes.push_back({0.05 * i, 0.01 * i});
+    genomes.push_back(genomes[3]);  // a duplicate is not evaluated again
+    Evaluator batched(p, 2);
+    const auto e = batched.evaluate(genomes);
+    EXPECT_EQ(singles.load(), 0);
+    std::sort(chunks.begin(), chunks.end());
+    EXPECT_EQ(chunks, (std::vector<std::size_t>{2, 2, 3, 3}));  // 10 genomes, 2 workers
+    EXPECT_EQ(batched.evaluations(), 10);
+    ASSERT_EQ(e.size(), 11u);
+    for (std::size_t i = 0; i < genomes.size(); ++i)
+        EXPECT_EQ(e[i], genomes[i][0] + 10.0 * genomes[i][1]) << i;
 }
 
 TEST(Evaluator, NanEnergyCountsAsWorst) {

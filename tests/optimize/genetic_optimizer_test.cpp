@@ -86,6 +86,33 @@ TEST(GeneticOptimizer, ElitismKeepsBestOfEachGenerationMonotone) {
     EXPECT_EQ(lost.bestEnergy, bestEver);
 }
 
+// The search's candidates may be scored in batches; the run is the same, generation by
+// generation, with one thread or two.
+TEST(GeneticOptimizer, ABatchEnergyGivesTheSameRun) {
+    const Problem single = sphere();
+    Problem batched = sphere();
+    batched.energy = [](std::span<const double>, int) -> double {
+        throw Error("the single energy is not called when a batch energy is set");
+    };
+    batched.batch = 8;
+    batched.energies = [](std::span<const std::span<const double>> genomes, std::span<double> out,
+                          int) {
+        for (std::size_t i = 0; i < genomes.size(); ++i)
+            out[i] = squaredDistance(genomes[i], kCentre);
+    };
+    for (const int threads : {1, 2}) {
+        OptimizerSettings s = fixedLength(30, 3);
+        s.threads = threads;
+        GeneticOptimizer ga;
+        const Result a = ga.minimize(single, s, {});
+        const Result b = ga.minimize(batched, s, {});
+        EXPECT_EQ(a.best, b.best);
+        EXPECT_EQ(a.bestPerGeneration, b.bestPerGeneration);
+        EXPECT_EQ(a.meanPerGeneration, b.meanPerGeneration);
+        EXPECT_EQ(a.evaluations, b.evaluations);
+    }
+}
+
 TEST(GeneticOptimizer, SeedsAreHonoured) {
     Problem p = sphere();
     std::vector<double> worse(10, 0.5);

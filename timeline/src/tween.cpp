@@ -14,6 +14,7 @@
 #include "tfs/core/error.h"
 #include "tfs/edit/edit.h"
 #include "tfs/edit/energy.h"
+#include "tfs/render/ray_cache.h"
 #include "tfs/similarity/metric.h"
 #include "tfs/tf/tf_io.h"
 #include "tfs/timeline/interpolate.h"
@@ -228,6 +229,8 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
         report();
         return !options.keepGoing || options.keepGoing();
     };
+    // The in-betweens of a fixed view share one ray cache (their supports are the keyframes').
+    RayCacheStore rayCaches;
     for (int i = 1; i < n; ++i) {
         if (options.keepGoing && !options.keepGoing()) throw Cancelled();
         progress.inBetween = i;
@@ -255,13 +258,13 @@ SegmentTween tweenSegment(const PreparedVolume& volume, const Keyframe& p1, cons
             return termSimilarity(r, 0) > prevS1 + options.monotoneTolerance ||
                    termSimilarity(r, 1) < prevS2 - options.monotoneTolerance;
         };
-        EditResult r = runEdit(volume, req, keepGoing);
+        EditResult r = runEdit(volume, req, keepGoing, {}, &rayCaches);
         f.note = "solved";
         if (violates(r)) {
             req.coherenceWeight = 4.0 * std::max(options.coherenceWeight, 0.25);
             req.coherenceTo = prevTf;
             req.warmStart = {prevTf};
-            EditResult again = runEdit(volume, req, keepGoing);
+            EditResult again = runEdit(volume, req, keepGoing, {}, &rayCaches);
             if (!violates(again)) {
                 r = std::move(again);
                 f.note = "re-solved";

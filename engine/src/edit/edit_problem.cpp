@@ -39,7 +39,7 @@ struct EditProblem::Impl {
     DistinctTfs distinct;
     std::unique_ptr<TfEncoding> encoding;
     LutDomain domain;
-    std::unique_ptr<RayCache> cache;
+    std::shared_ptr<const RayCache> cache;
     std::unique_ptr<EditEnergy> energy;
     std::vector<TermReport> terms;
     std::vector<Image> sourceImages;
@@ -79,8 +79,11 @@ EditProblem::EditProblem(const PreparedVolume& volume, const EditRequest& req, O
         supportLuts.push_back(buildLut(m.encoding->decode(m.encoding->bounds().upper), m.domain));
         support = opacitySupport(supportLuts);
     }
-    m.cache = std::make_unique<RayCache>(volume, req.camera, req.render, m.domain,
-                                         options.restrictToGenome ? &support : nullptr);
+    const std::vector<std::uint8_t>* cached = options.restrictToGenome ? &support : nullptr;
+    m.cache =
+        options.rayCaches
+            ? options.rayCaches->get(volume, req.camera, req.render, m.domain, cached)
+            : std::make_shared<const RayCache>(volume, req.camera, req.render, m.domain, cached);
 
     // Source images are rendered through the same cache as every candidate, so a candidate
     // equal to a source scores exactly 1. Each fuse/blend source's LUT (restricted to its

@@ -48,7 +48,7 @@ int linearSteps(std::size_t sources, int requested) {
 /// The paper's baseline: every weight combination of the distinct source TFs on a grid, the best
 /// one kept (and its image, similarities and visibility shares, for the report).
 LinearBaseline linearBaseline(EditProblem& problem, int requestedSteps, int threads,
-                              std::vector<Lut>& scratch, long& evaluations) {
+                              long& evaluations) {
     TfEncoding& encoding = problem.encoding();
     const LutDomain& domain = problem.domain();
     const std::size_t n = problem.distinctTfs().size();
@@ -158,9 +158,17 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
 
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
                    const ProgressCallback& onProgress, const BestTfCallback& onBestTf) {
+    return runEdit(volume, req, onProgress, onBestTf, nullptr);
+}
+
+EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
+                   const ProgressCallback& onProgress, const BestTfCallback& onBestTf,
+                   RayCacheStore* rayCaches) {
     const auto start = Clock::now();
     const int threads = resolveThreads(req.optimizerSettings.threads);
-    EditProblem problem(volume, req);
+    EditProblem::Options options;
+    options.rayCaches = rayCaches;
+    EditProblem problem(volume, req, options);
     TfEncoding& encoding = problem.encoding();
     const std::size_t n = problem.distinctTfs().size();
 
@@ -171,8 +179,7 @@ EditResult runEdit(const PreparedVolume& volume, const EditRequest& req,
     result.sourceImages = problem.sourceImages();
     result.notes = problem.notes();
     std::vector<Lut> scratch(threads);
-    result.linear =
-        linearBaseline(problem, req.linearSteps, threads, scratch, result.linearEvaluations);
+    result.linear = linearBaseline(problem, req.linearSteps, threads, result.linearEvaluations);
 
     // The genetic search, in the encoding widened to hold the best linear combination.
     encoding.adoptLinear(result.linear.weights);

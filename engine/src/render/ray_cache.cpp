@@ -152,3 +152,44 @@ Image render(const PreparedVolume& volume, const TransferFunction& tf, const Cam
 }
 
 }  // namespace tfs
+
+namespace tfs {
+
+struct RayCacheStore::Entry {
+    const PreparedVolume* volume;
+    Camera camera;
+    RenderSettings settings;
+    LutDomain domain;
+    bool supported;
+    std::vector<std::uint8_t> support;
+    std::shared_ptr<const RayCache> cache;
+};
+
+RayCacheStore::RayCacheStore(std::size_t capacity)
+    : capacity_(std::max<std::size_t>(1, capacity)) {}
+RayCacheStore::~RayCacheStore() = default;
+
+std::shared_ptr<const RayCache> RayCacheStore::get(const PreparedVolume& volume,
+                                                   const Camera& camera,
+                                                   const RenderSettings& settings,
+                                                   const LutDomain& domain,
+                                                   const std::vector<std::uint8_t>* support) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->volume != &volume || !(it->camera == camera) || !(it->settings == settings) ||
+            !(it->domain == domain) || it->supported != (support != nullptr) ||
+            (support && it->support != *support))
+            continue;
+        Entry hit = std::move(*it);
+        entries_.erase(it);
+        entries_.push_back(std::move(hit));
+        return entries_.back().cache;
+    }
+    auto cache = std::make_shared<const RayCache>(volume, camera, settings, domain, support);
+    ++builds_;
+    if (entries_.size() >= capacity_) entries_.erase(entries_.begin());
+    entries_.push_back({&volume, camera, settings, domain, support != nullptr,
+                        support ? *support : std::vector<std::uint8_t>{}, cache});
+    return cache;
+}
+
+}  // namespace tfs

@@ -16,6 +16,8 @@
 
 namespace tfs {
 
+class RayCacheStore;
+
 enum class EditOp { Fuse, Blend, Delete };
 const char* toString(EditOp op);
 
@@ -114,5 +116,10 @@ using BestTfCallback = std::function<void(const TransferFunction&)>;
 /// As above, with the best TF reported as the search goes. Throws as above.
 EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
                    const ProgressCallback& onProgress, const BestTfCallback& onBestTf);
+/// As above, taking the ray cache from `rayCaches` (and keeping it there) when it holds one for
+/// the edit's view: a run of edits from one view casts its rays once. Throws as above.
+EditResult runEdit(const PreparedVolume& volume, const EditRequest& request,
+                   const ProgressCallback& onProgress, const BestTfCallback& onBestTf,
+                   RayCacheStore* rayCaches);
 
 }  // namespace tfs

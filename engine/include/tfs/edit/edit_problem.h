@@ -21,6 +21,9 @@ class EditProblem {
         /// Cache only the samples a candidate of the genome can make visible (the search); false
         /// keeps every sample, so any TF renders exactly (the validity suite's candidates).
         bool restrictToGenome = true;
+        /// Where the ray cache comes from and is kept (a run of edits from one view); null
+        /// builds the edit's own.
+        RayCacheStore* rayCaches = nullptr;
     };
 
     /// Throws InputError for a bad request (see runEdit) or an energy name parseEnergy refuses.

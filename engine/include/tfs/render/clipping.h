@@ -16,11 +16,13 @@ namespace tfs {
 struct ClipPlane {
     std::array<double, 3> normal{0.0, 0.0, 1.0};  ///< unit once validated by makePlane
     double d = 0.0;                               ///< mm along the (unit) normal
+    friend bool operator==(const ClipPlane&, const ClipPlane&) = default;
 };
 
 /// Keeps x0 <= x <= x1, y0 <= y <= y1, z0 <= z <= z1 (mm), VTK's cropping-region planes.
 struct CropBox {
     std::array<double, 6> bounds{0, 0, 0, 0, 0, 0};  ///< x0, x1, y0, y1, z0, z1
+    friend bool operator==(const CropBox&, const CropBox&) = default;
 };
 
 inline constexpr int kMaxClipPlanes = 6;
@@ -31,6 +33,7 @@ struct Clipping {
     bool cap = false;               ///< shade the first sample behind a cut with the cut's normal
 
     [[nodiscard]] bool active() const { return box.has_value() || !planes.empty(); }
+    friend bool operator==(const Clipping&, const Clipping&) = default;
 };
 
 /// A plane from a possibly unnormalised normal: normal and d are divided by |normal|. Throws

@@ -56,6 +56,31 @@ class RayCache {
     std::unique_ptr<Impl> impl_;
 };
 
+/// The ray caches of recent views, so that a run of edits from one view (a tween segment's
+/// in-betweens) casts its rays once instead of once an edit. A cache is shared only for the same
+/// volume object, camera, settings, domain and support. Not thread-safe: one store per run of
+/// edits, used while its volume lives.
+class RayCacheStore {
+  public:
+    explicit RayCacheStore(std::size_t capacity = 2);
+    ~RayCacheStore();
+    RayCacheStore(const RayCacheStore&) = delete;
+    RayCacheStore& operator=(const RayCacheStore&) = delete;
+
+    /// The kept cache for these arguments, or a new one (kept, the oldest given up beyond the
+    /// capacity). Throws as the RayCache constructor.
+    std::shared_ptr<const RayCache> get(const PreparedVolume& volume, const Camera& camera,
+                                        const RenderSettings& settings, const LutDomain& domain,
+                                        const std::vector<std::uint8_t>* support);
+    [[nodiscard]] long builds() const { return builds_; }  ///< caches built so far
+
+  private:
+    struct Entry;
+    std::size_t capacity_;
+    std::vector<Entry> entries_;  // most recent last
+    long builds_ = 0;
+};
+
 /// The support of a set of TFs on a domain: a cell is set when any TF has opacity > 0 there.
 std::vector<std::uint8_t> opacitySupport(const std::vector<Lut>& luts);
 

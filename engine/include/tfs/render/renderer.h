@@ -19,6 +19,7 @@ struct Shading {
     float diffuse = 0.65f;
     float specular = 0.25f;
     float specularPower = 24.0f;
+    friend bool operator==(const Shading&, const Shading&) = default;
 };
 
 struct RenderSettings {
@@ -42,6 +43,7 @@ struct RenderSettings {
     /// leaves out (RayCache build). Off is the reference that visits every sample; both give
     /// the same image and the same cache.
     bool skipEmptySpace = true;
+    friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 
 /// A volume made ready for rendering: each voxel's gradient (VoxelLayout), the ranges the

@@ -32,6 +32,7 @@ struct LutDomain {
     [[nodiscard]] double binGradient(int bin) const {  ///< centre of a gradient bin
         return gradientBins <= 1 ? 0.0 : (bin + 0.5) * gradientMax / gradientBins;
     }
+    friend bool operator==(const LutDomain&, const LutDomain&) = default;
 };
 
 /// rgba[g * valueBins + v]: colour (not premultiplied) and opacity per unit distance.
