@@ -107,8 +107,8 @@ class DirectPass {
 
     // Sample `k` of the ray at `p`; `value`: its fetchValue for a 1D TF (unused for 2D TFs,
     // which fetch here).
-    void sample(const Ray& ray, int k, const std::array<float, 3>& p, float value, int x, int y,
-                Accumulator& acc) const {
+    [[gnu::always_inline]] void sample(const Ray& ray, int k, const std::array<float, 3>& p,
+                                       float value, int x, int y, Accumulator& acc) const {
         // A 1D TF classifies by value alone: the gradient is fetched only for samples it shows,
         // and only when they are shaded.
         std::array<float, 4> s{};

@@ -22,6 +22,13 @@
 // The 8-lane kernel is compiled for AVX2 (chosen at run time) by inlining everything below into
 // one function with that target; what is not inlined would run 8 lanes in the generic ISA.
 #define TFS_INLINE [[gnu::always_inline]] inline
+#if defined(__x86_64__) || defined(__i386__)
+#define TFS_TARGET(isa) __attribute__((target(isa)))
+#define TFS_CPU_HAS(isa) __builtin_cpu_supports(isa)
+#else  // elsewhere the wide kernels are the generic ones, and never chosen
+#define TFS_TARGET(isa)
+#define TFS_CPU_HAS(isa) false
+#endif
 
 namespace tfs::render_detail {
 namespace {
@@ -254,15 +261,14 @@ void compositeTileGeneric(const Pass& pass, const typename Lanes<W>::F* table, i
 }
 
 template <int K>
-__attribute__((target("avx2"))) void compositeTileAvx2(const Pass& pass,
-                                                       const typename Lanes<8>::F* table, int t) {
+TFS_TARGET("avx2")
+void compositeTileAvx2(const Pass& pass, const typename Lanes<8>::F* table, int t) {
     compositeTile<K, 8>(pass, table, t);
 }
 
 template <int K>
-__attribute__((target("avx512f"))) void compositeTileAvx512(const Pass& pass,
-                                                            const typename Lanes<16>::F* table,
-                                                            int t) {
+TFS_TARGET("avx512f")
+void compositeTileAvx512(const Pass& pass, const typename Lanes<16>::F* table, int t) {
     compositeTile<K, 16>(pass, table, t);
 }
 
@@ -317,11 +323,11 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
     if (count < 1 || count > RayCache::kBatch)
         throw Error("RayCache: a batch of 1 to " + std::to_string(RayCache::kBatch) +
                     " LUTs is composited");
-    // Eight lanes want AVX2's registers, sixteen AVX-512's; without them (measured: 8 lanes in
-    // SSE registers ran 4.6 times slower than 4) a batch is split into passes the CPU has
-    // registers for.
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    static const bool avx512 = __builtin_cpu_supports("avx512f");
+    // Eight lanes want AVX2's registers, sixteen AVX-512's; without them a batch is split into
+    // passes the CPU has registers for (measured: an 8-lane pass in SSE registers took 37 ms,
+    // a 4-lane one 8).
+    static const bool avx2 = TFS_CPU_HAS("avx2");
+    static const bool avx512 = TFS_CPU_HAS("avx512f");
     const int widest = avx512 ? 16 : (avx2 ? 8 : 4);
     if (count > widest) {
         compositeLuts(cache, luts, widest, threads, attribution, images, visible);

@@ -130,7 +130,8 @@ inline Corner corner(const PreparedVolume::Impl& v, const std::array<float, 3>& 
 /// the same order, so both give the same bits.
 inline std::array<float, 4> fetchCompact(const PreparedVolume::Impl& v,
                                          const std::array<float, 3>& p);
-inline std::array<float, 4> fetch(const PreparedVolume::Impl& v, const std::array<float, 3>& p) {
+[[gnu::always_inline]] inline std::array<float, 4> fetch(const PreparedVolume::Impl& v,
+                                                         const std::array<float, 3>& p) {
     if (v.compact()) return fetchCompact(v, p);
     const Corner q = corner(v, p);
     const std::array<float, 4>* c = v.voxels.data() + q.index;
