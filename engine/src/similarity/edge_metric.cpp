@@ -18,6 +18,9 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "tfs/similarity/grey.h"
 #include "tfs/similarity/metrics.h"
@@ -118,8 +121,26 @@ double meanCredit(const ShiftedPoints& points, const cv::Mat& maximum) {
     const std::size_t n = points.index.size();
     double sum[4] = {0, 0, 0, 0};
     std::size_t i = 0;
+#if defined(__SSE2__)
+    // Four credits a step, branch-free: whether a credit reaches the cap of 1 is as good as
+    // random across candidates, and a mispredicted branch per credit cost more than the rest.
+    // The lanes do credit()'s operations (the minimum agrees for every non-NaN ratio).
+    __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();
+    const __m128 one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= n; i += 4) {
+        const __m128 t =
+            _mm_setr_ps(m[index[i]], m[index[i + 1]], m[index[i + 2]], m[index[i + 3]]);
+        const __m128 c =
+            _mm_min_ps(_mm_div_ps(_mm_add_ps(t, one), _mm_loadu_ps(denominator + i)), one);
+        lo = _mm_add_pd(lo, _mm_cvtps_pd(c));
+        hi = _mm_add_pd(hi, _mm_cvtps_pd(_mm_movehl_ps(c, c)));
+    }
+    _mm_storeu_pd(sum, lo);
+    _mm_storeu_pd(sum + 2, hi);
+#else
     for (; i + 4 <= n; i += 4)
         for (int k = 0; k < 4; ++k) sum[k] += credit(m[index[i + k]], denominator[i + k]);
+#endif
     for (; i < n; ++i) sum[0] += credit(m[index[i]], denominator[i]);
     return n > 0 ? ((sum[0] + sum[1]) + (sum[2] + sum[3])) / double(n) : 0.0;
 }
