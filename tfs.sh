@@ -128,7 +128,7 @@ demo() {
     local project=$ROOT/samples/projects/ct-presentation.json
     # The similarity tweens are solved once, by compare; export takes them from its cache.
     log "tweening skin -> bone -> skull under translucent skin: linearly, by optimal transport and by similarity"
-    log "  (a genetic search per in-between: ~2 min on 2 cores; cached for the next run)"
+    log "  (a genetic search per in-between: ~15 s on 2 cores; cached for the next run)"
     "$cli" compare "$project" -o "$out/compare"
     # Even pacing re-times the solved in-betweens to equal image change (renders only).
     log "the focus+context presentation video (512 px, captions, fisheye on the bone, even pacing)"
@@ -148,7 +148,7 @@ demo() {
         --size 512 -o "$out/mri-skin.png"
     "$cli" render "$ROOT/samples/data/mri-brain.nii.gz" --tf "$ROOT/samples/tf/mri-brain.json" \
         --azimuth 240 --elevation 60 --size 512 -o "$out/mri-brain.png"
-    log "fusing skin and bone with votes 1/1 by editing images (paper Fig. 1): a genetic search, ~6 s"
+    log "fusing skin and bone with votes 1/1 by editing images (paper Fig. 1): a genetic search, ~2 s"
     "$cli" edit "$ROOT/samples/edits/ct-fuse-skin-bone.json" -o "$out/fuse-skin-bone" \
         --compare-linear
     log "done: the presentation video $out/presentation.mp4, the cut-away $out/cutaway.mp4"
