@@ -105,10 +105,19 @@ TEST_F(EditTest, EditsFromOneViewShareTheirRayCache) {
         EXPECT_EQ(serializeTransferFunction(shared.tf), serializeTransferFunction(own.tf));
     }
     EXPECT_EQ(store.builds(), 1);
+    // The same view with other sources has another support (A alone: no B cells), so another
+    // cache.
+    {
+        EditRequest q = r;
+        q.operations.push_back({EditOp::Fuse, {source("A", kA, 1.0)}});
+        const EditResult own = runEdit(volume, q);
+        EXPECT_EQ(runEdit(volume, q, {}, {}, &store).energy, own.energy);
+        EXPECT_EQ(store.builds(), 2);
+    }
     r.camera.azimuth = 40;
     r.operations.push_back({EditOp::Blend, {source("A", kA, 1.0), source("B", kB, 1.0)}});
     (void)runEdit(volume, r, {}, {}, &store);
-    EXPECT_EQ(store.builds(), 2);
+    EXPECT_EQ(store.builds(), 3);
 }
 
 TEST_F(EditTest, FusingTwoMaterialsShowsBoth) {

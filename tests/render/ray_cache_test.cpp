@@ -89,15 +89,10 @@ TEST_F(RayCacheTest, SingleThreadedRenderEqualsParallelRender) {
 
 // The batch renders every LUT as a render of it alone would, to the bit: the search scores
 // populations through it, so a fixed seed's result must not depend on how candidates are
-// grouped. Sizes 1, 3, 4, 6 and 11 use the scalar kernel, the 4-lane and the 8-lane ones, and a
-// batch split over two passes; the TFs include an opaque one (its rays terminate while the
-// others' go on) and a transparent one.
-TEST_F(RayCacheTest, BatchRendersEachLutAsItsOwnRenderDoes) {
-    Camera c;
-    c.azimuth = 30;
-    c.elevation = 20;
-    const LutDomain domain = vol.lutDomain(settings, false);
-    const RayCache cache(vol, c, settings, domain);
+// grouped. Every kernel width this CPU has (1, 4, 8, 16 lanes), batches that fill a pass, leave
+// lanes empty or split into passes; the TFs include an opaque one (its rays terminate while the
+// others' go on) and a transparent one; 128 x 128 measures visibility on every second ray.
+std::vector<Lut> batchLuts(const LutDomain& domain) {
     std::vector<Lut> luts;
     for (int i = 0; i < 11; ++i) {
         const double lo = 100 + 150 * i;
@@ -107,28 +102,71 @@ TEST_F(RayCacheTest, BatchRendersEachLutAsItsOwnRenderDoes) {
                                                         {0.9f, 0.6f - 0.05f * i, 0.5f}),
                                 domain));
     }
-    const VisibilityAttribution attribution = makeAttribution({luts[0], luts[3]});
-    for (const std::size_t n : {1u, 3u, 4u, 6u, 11u}) {
-        std::vector<const Lut*> batch;
-        for (std::size_t i = 0; i < n; ++i) batch.push_back(&luts[i]);
-        const VisibilityAttribution none;
-        const auto plain = cache.renderBatch(batch, 1, none, nullptr);
-        std::vector<VisibleWeights> visible;
-        const auto seen = cache.renderBatch(batch, 2, attribution, &visible);
-        ASSERT_EQ(plain.size(), n);
-        ASSERT_EQ(visible.size(), n);
-        for (std::size_t i = 0; i < n; ++i) {
-            SCOPED_TRACE("batch of " + std::to_string(n) + ", LUT " + std::to_string(i));
-            EXPECT_EQ(plain[i].rgb, cache.render(luts[i], 1).rgb);
-            VisibleWeights alone;
-            EXPECT_EQ(seen[i].rgb, cache.render(luts[i], 1, attribution, alone).rgb);
-            EXPECT_EQ(visible[i].values, alone.values);
-            EXPECT_EQ(visible[i].step, alone.step);
+    return luts;
+}
+
+void expectBatchesEqualSingles(const RayCache& cache, const std::vector<Lut>& luts,
+                               const VisibilityAttribution& attribution) {
+    for (const int lanes : {1, 4, 8, 16}) {
+        for (const std::size_t n : {1u, 3u, 4u, 6u, 11u}) {
+            std::vector<const Lut*> batch;
+            for (std::size_t i = 0; i < n; ++i) batch.push_back(&luts[i]);
+            const VisibilityAttribution none;
+            const auto plain = cache.renderBatch(batch, 1, none, nullptr, lanes);
+            std::vector<VisibleWeights> visible;
+            const auto seen = cache.renderBatch(batch, 2, attribution, &visible, lanes);
+            ASSERT_EQ(plain.size(), n);
+            ASSERT_EQ(visible.size(), n);
+            for (std::size_t i = 0; i < n; ++i) {
+                SCOPED_TRACE(std::to_string(lanes) + " lanes, batch of " + std::to_string(n) +
+                             ", LUT " + std::to_string(i));
+                EXPECT_EQ(plain[i].rgb, cache.render(luts[i], 1).rgb);
+                VisibleWeights alone;
+                EXPECT_EQ(seen[i].rgb, cache.render(luts[i], 1, attribution, alone).rgb);
+                EXPECT_EQ(visible[i].values, alone.values);
+                EXPECT_EQ(visible[i].step, alone.step);
+            }
         }
     }
+}
+
+TEST_F(RayCacheTest, BatchRendersEachLutAsItsOwnRenderDoes) {
+    Camera c;
+    c.azimuth = 30;
+    c.elevation = 20;
+    RenderSettings s = settings;
+    s.width = s.height = 128;
+    const LutDomain domain = vol.lutDomain(s, false);
+    const RayCache cache(vol, c, s, domain);
+    const std::vector<Lut> luts = batchLuts(domain);
+    const VisibilityAttribution attribution = makeAttribution({luts[0], luts[3]});
+    expectBatchesEqualSingles(cache, luts, attribution);
+    std::vector<VisibleWeights> visible;
+    (void)cache.renderBatch(std::vector<const Lut*>{&luts[0]}, 1, attribution, &visible);
+    EXPECT_EQ(visible.front().step, 2);
     // The transparent TF's image is the background alone; the opaque one's is not.
-    EXPECT_EQ(cache.render(luts[7], 1).rgb, Image(settings.width, settings.height).rgb);
+    EXPECT_EQ(cache.render(luts[7], 1).rgb, Image(s.width, s.height).rgb);
     EXPECT_NE(cache.render(luts[3], 1).rgb, cache.render(luts[7], 1).rgb);
+}
+
+// A stop at 0 ends a ray after its first visible block; in a batch, lanes that see nothing of
+// a block another lane sees must not end there.
+TEST_F(RayCacheTest, BatchKeepsAStopAtZero) {
+    RenderSettings s = settings;
+    s.earlyTermination = 0.0f;
+    const LutDomain domain = vol.lutDomain(s, false);
+    const RayCache cache(vol, Camera{}, s, domain);
+    const std::vector<Lut> luts = batchLuts(domain);
+    expectBatchesEqualSingles(cache, luts, makeAttribution({luts[0], luts[3]}));
+}
+
+TEST_F(RayCacheTest, RejectsANegativeSourceCount) {
+    const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, false));
+    const Lut lut = buildLut(test::stepTf(1000, 1400, 1.0, {1, 1, 1}), cache.domain());
+    VisibilityAttribution broken;
+    broken.sources = -1;
+    VisibleWeights visible;
+    EXPECT_THROW((void)cache.render(lut, 1, broken, visible), Error);
 }
 
 TEST_F(RayCacheTest, RejectsALutOnAnotherDomain) {

@@ -61,8 +61,8 @@ std::vector<double> Evaluator::evaluate(const std::vector<Genome>& genomes) {
     const int workers = std::min(threads_, p);
     int chunks = p;
     if (batched && workers > 0) {
-        const int per = workers * problem_.batch;
-        chunks = std::min(p, workers * ((p + per - 1) / per));
+        const std::int64_t per = std::int64_t(workers) * problem_.batch;
+        chunks = int(std::min<std::int64_t>(p, workers * ((p + per - 1) / per)));
     }
     std::atomic<int> next{0};
     std::atomic<bool> failed{false};

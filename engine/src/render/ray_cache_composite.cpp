@@ -1,6 +1,6 @@
 // The cached path's compositing: per ray, its cached samples looked up in the LUT's composite
 // table and blended front to back. One kernel serves one LUT (W = 1, scalar) and batches of LUTs
-// (W = 4 or 8 lanes, one LUT a lane): the search scores populations of candidates on one cache,
+// (W = 4, 8 or 16 lanes, one LUT a lane): the search scores populations of candidates on one cache,
 // and a render of a translucent candidate streams all 20-odd MiB of it, so streaming it once for
 // several candidates is most of the saving. Every lane does the scalar kernel's operations in
 // the scalar kernel's order, so a batched image is bit for bit the single one.
@@ -317,22 +317,33 @@ std::vector<CellLanes<W>> interleave(const std::vector<CompositeTable>& tables) 
 
 }  // namespace
 
-void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count, int threads,
-                   const VisibilityAttribution& attribution, Image* images,
-                   VisibleWeights* visible) {
-    if (count < 1 || count > RayCache::kBatch)
-        throw Error("RayCache: a batch of 1 to " + std::to_string(RayCache::kBatch) +
-                    " LUTs is composited");
+int widestLanes() {
     // Eight lanes want AVX2's registers, sixteen AVX-512's; without them a batch is split into
     // passes the CPU has registers for (measured: an 8-lane pass in SSE registers took 37 ms,
     // a 4-lane one 8).
-    static const bool avx2 = TFS_CPU_HAS("avx2");
-    static const bool avx512 = TFS_CPU_HAS("avx512f");
-    const int widest = avx512 ? 16 : (avx2 ? 8 : 4);
+    static const int widest = TFS_CPU_HAS("avx512f") ? 16 : (TFS_CPU_HAS("avx2") ? 8 : 4);
+    return widest;
+}
+
+void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count, int threads,
+                   const VisibilityAttribution& attribution, Image* images, VisibleWeights* visible,
+                   int maxLanes) {
+    if (count < 1 || count > RayCache::kBatch)
+        throw Error("RayCache: a batch of 1 to " + std::to_string(RayCache::kBatch) +
+                    " LUTs is composited");
+    if (attribution.sources < 0)
+        throw Error("RayCache::render: a visibility attribution with a negative source count");
+    // A lane is tested for termination after blocks only other lanes see, where its
+    // transmittance is still 1: with a stop at or below 0 (1 - stop >= 1) that would end it
+    // before its first sample, where its own render ends after its first visible block.
+    const bool stopsAtOnce = 1.0f - cache.settings.earlyTermination >= 1.0f;
+    const int widest = stopsAtOnce ? 1 : std::clamp(std::min(maxLanes, widestLanes()), 1, 16);
     if (count > widest) {
-        compositeLuts(cache, luts, widest, threads, attribution, images, visible);
-        compositeLuts(cache, luts + widest, count - widest, threads, attribution, images + widest,
-                      visible ? visible + widest : nullptr);
+        // Passes of the widths the kernels have (1, 4, 8, 16).
+        const int width = widest >= 16 ? 16 : (widest >= 8 ? 8 : (widest >= 4 ? 4 : 1));
+        for (int first = 0; first < count; first += width)
+            compositeLuts(cache, luts + first, std::min(width, count - first), threads, attribution,
+                          images + first, visible ? visible + first : nullptr, width);
         return;
     }
     const LutDomain& d = cache.domain;
@@ -394,6 +405,7 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
                     count,
                     images,
                     sources > 0 ? visible : nullptr};
+    if (cells == 0) throw Error("RayCache::render: a LUT domain without cells");
     if (count == 1)
         compositeWith<1>(pass, columns, tables.front().entries.front().data());
     else if (count <= 4)
@@ -419,13 +431,13 @@ Image RayCache::render(const Lut& lut, int threads, const VisibilityAttribution&
     const Lut* luts[] = {&lut};
     Image image;
     render_detail::compositeLuts(*impl_, luts, 1, threads > 0 ? threads : impl_->settings.threads,
-                                 attribution, &image, &visible);
+                                 attribution, &image, &visible, 1);
     return image;
 }
 
 std::vector<Image> RayCache::renderBatch(std::span<const Lut* const> luts, int threads,
                                          const VisibilityAttribution& attribution,
-                                         std::vector<VisibleWeights>* visible) const {
+                                         std::vector<VisibleWeights>* visible, int maxLanes) const {
     std::vector<Image> images(luts.size());
     if (attribution.sources > 0) {
         if (!visible) throw Error("RayCache::renderBatch: visibility asked for without weights");
@@ -434,9 +446,9 @@ std::vector<Image> RayCache::renderBatch(std::span<const Lut* const> luts, int t
     const int n = threads > 0 ? threads : impl_->settings.threads;
     for (std::size_t first = 0; first < luts.size(); first += kBatch) {
         const int count = static_cast<int>(std::min<std::size_t>(kBatch, luts.size() - first));
-        render_detail::compositeLuts(*impl_, luts.data() + first, count, n, attribution,
-                                     images.data() + first,
-                                     attribution.sources > 0 ? visible->data() + first : nullptr);
+        render_detail::compositeLuts(
+            *impl_, luts.data() + first, count, n, attribution, images.data() + first,
+            attribution.sources > 0 ? visible->data() + first : nullptr, maxLanes);
     }
     return images;
 }

@@ -43,12 +43,15 @@ struct RayCacheData {
     std::vector<TileCache> tiles;
 };
 
-/// Renders `count` LUTs (at most 8) in one pass over the cache into images[0, count) and, with
-/// an attribution of sources > 0, visible[0, count). Each image is bit for bit the one a pass
-/// for its LUT alone gives. Throws Error as RayCache::render.
+/// Renders `count` LUTs (at most RayCache::kBatch) into images[0, count) and, with an
+/// attribution of sources > 0, visible[0, count), in passes of at most `maxLanes` LUTs (and at
+/// most what the CPU has registers for). Each image is bit for bit the one a pass for its LUT
+/// alone gives. Throws Error as RayCache::render.
 void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count, int threads,
-                   const VisibilityAttribution& attribution, Image* images,
-                   VisibleWeights* visible);
+                   const VisibilityAttribution& attribution, Image* images, VisibleWeights* visible,
+                   int maxLanes);
+/// The most LUTs this CPU composites in one pass: 16 with AVX-512, 8 with AVX2, else 4.
+int widestLanes();
 
 }  // namespace render_detail
 

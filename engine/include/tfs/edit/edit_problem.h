@@ -46,9 +46,9 @@ class EditProblem {
     Evaluation evaluate(const Lut& lut, int threads = 1, Image* image = nullptr,
                         VisibleWeights* visible = nullptr) const;
     /// Evaluations of several LUTs, each exactly what evaluate(*luts[i]) gives, with their
-    /// images rendered in one pass per RayCache::kBatch (the search's inner loop). `scratch`
-    /// (optional) keeps the visibility buffers between calls. Thread-safe with a scratch per
-    /// thread.
+    /// images rendered several in a pass (RayCache::renderBatch; the search's inner loop).
+    /// `scratch` (optional) keeps the visibility buffers between calls. Thread-safe with a scratch
+    /// per thread.
     [[nodiscard]] std::vector<Evaluation> evaluateBatch(
         std::span<const Lut* const> luts, std::vector<VisibleWeights>* scratch = nullptr) const;
     /// The image terms of an image no TF made (noise, a shifted copy): the object-space parts

@@ -36,13 +36,16 @@ class RayCache {
                                VisibleWeights& visible) const;
     static constexpr int kMaxVisibilitySources = 8;
     /// Renders several LUTs, each as render(*luts[i], threads, attribution, visible[i]) would, bit
-    /// for bit, but in one pass over the cache per kBatch of them: a translucent candidate
-    /// streams the whole cache, which costs more than compositing it. An attribution with
-    /// sources > 0 asks for `visible` (resized to one per LUT). Throws Error as render, and for
-    /// visibility asked for without `visible`.
+    /// for bit, but several in one pass over the cache: a translucent candidate streams the
+    /// whole cache, which costs more than compositing it. A pass takes up to kBatch LUTs with
+    /// AVX-512, 8 with AVX2, 4 otherwise, and at most `maxLanes` (1, 4, 8 or 16: the tests and
+    /// the benchmark compare the widths). An attribution with sources > 0 asks for `visible`
+    /// (resized to one per LUT). Throws Error as render, and for visibility asked for without
+    /// `visible`.
     [[nodiscard]] std::vector<Image> renderBatch(std::span<const Lut* const> luts, int threads,
                                                  const VisibilityAttribution& attribution,
-                                                 std::vector<VisibleWeights>* visible) const;
+                                                 std::vector<VisibleWeights>* visible,
+                                                 int maxLanes = kBatch) const;
     static constexpr int kBatch = 16;
     /// Builds the LUT from a TF on the cache's domain, then renders.
     [[nodiscard]] Image render(const TransferFunction& tf, int threads = 0) const;
