@@ -160,6 +160,25 @@ TEST_F(RayCacheTest, BatchKeepsAStopAtZero) {
     expectBatchesEqualSingles(cache, luts, makeAttribution({luts[0], luts[3]}));
 }
 
+// 2D TFs too, on a grid small enough for the wide kernels (a 2D TF's default grid of 65,536
+// cells is composited a LUT a pass: its interleaved table would not stay in the cache).
+TEST_F(RayCacheTest, BatchRendersTwoDTransferFunctionsAsTheirOwnRendersDo) {
+    RenderSettings s = settings;
+    s.valueBins = 256;
+    s.gradientBins = 4;
+    const LutDomain domain = vol.lutDomain(s, true);
+    ASSERT_EQ(domain.gradientBins, 4);
+    const RayCache cache(vol, Camera{}, s, domain);
+    std::vector<Lut> luts;
+    for (int i = 0; i < 11; ++i) {
+        TransferFunction2D tf = boneWidgetTf();
+        tf.widgets[0].maxOpacity = 0.1 + 0.08 * i;
+        tf.widgets[1].value = 300 + 40 * i;
+        luts.push_back(buildLut(TransferFunction(tf), domain));
+    }
+    expectBatchesEqualSingles(cache, luts, makeAttribution({luts[0], luts[5]}));
+}
+
 TEST_F(RayCacheTest, RejectsANegativeSourceCount) {
     const RayCache cache(vol, Camera{}, settings, vol.lutDomain(settings, false));
     const Lut lut = buildLut(test::stepTf(1000, 1400, 1.0, {1, 1, 1}), cache.domain());

@@ -337,7 +337,13 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
     // transmittance is still 1: with a stop at or below 0 (1 - stop >= 1) that would end it
     // before its first sample, where its own render ends after its first visible block.
     const bool stopsAtOnce = 1.0f - cache.settings.earlyTermination >= 1.0f;
-    const int widest = stopsAtOnce ? 1 : std::clamp(std::min(maxLanes, widestLanes()), 1, 16);
+    // The interleaved table holds 16 bytes a cell and lane; past 2 MiB its lookups leave the
+    // second-level cache (a 2D TF's 65,536 cells take 1 MiB a lane).
+    const std::size_t domainCells = std::size_t(cache.domain.valueBins) * cache.domain.gradientBins;
+    const int fits =
+        int(std::clamp<std::size_t>((std::size_t(2) << 20) / (domainCells * 16 + 1), 1, 16));
+    const int widest =
+        stopsAtOnce ? 1 : std::clamp(std::min({maxLanes, widestLanes(), fits}), 1, 16);
     if (count > widest) {
         // Passes of the widths the kernels have (1, 4, 8, 16).
         const int width = widest >= 16 ? 16 : (widest >= 8 ? 8 : (widest >= 4 ? 4 : 1));
