@@ -143,6 +143,13 @@ TEST_F(ProjectTest, BadInputIsAOneLineErrorNamingTheField) {
         std::string::npos);
     EXPECT_NE(error(text(R"(, "lod": [{"merge": [0.5, 1]}])")).find("lod[0].merge"),
               std::string::npos);
+    // A size no int holds (found by fuzz_project: the conversion itself was undefined), a huge
+    // whole number that would wrap into range, and a fraction.
+    for (const char* size : {"[2e49, 64]", "[96, 4294967360]", "96.5"}) {
+        std::string t = text();
+        t.replace(t.find("[96, 64]"), 8, size);
+        EXPECT_NE(error(t).find("size"), std::string::npos) << size;
+    }
     std::string fisheyeCamera = text();
     fisheyeCamera.replace(fisheyeCamera.find("\"zoom\": 1.5"), 11,
                           "\"zoom\": 1.5, \"projection\": \"fisheye\"");

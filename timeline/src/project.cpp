@@ -447,14 +447,19 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
         a.volume = resolve(folder, j["volume"].get<std::string>());
         if (j.contains("camera")) a.camera = parseCamera(j["camera"], what, "camera", a.view);
         if (j.contains("size")) {
+            // Whole numbers within +-1e6 only: a fraction or a huge number has no int to become
+            // (validate() then names the allowed range).
+            const auto pixels = [](const json& v) {
+                return v.is_number_integer() && std::fabs(v.get<double>()) <= 1e6;
+            };
             const json& s = j["size"];
-            if (s.is_number_integer())
+            if (pixels(s))
                 a.width = a.height = s.get<int>();
-            else if (s.is_array() && s.size() == 2) {
+            else if (s.is_array() && s.size() == 2 && pixels(s[0]) && pixels(s[1])) {
                 a.width = s[0].get<int>();
                 a.height = s[1].get<int>();
             } else
-                throw InputError(what, "size: expected N or [width, height]");
+                throw InputError(what, "size: expected N or [width, height] in whole pixels");
         }
         a.fps = j.value("fps", 30.0);
         if (!(a.fps >= 1 && a.fps <= 240))

@@ -296,10 +296,13 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
         if (j.contains("camera")) req.camera = r.camera(j["camera"], "camera", spec.view);
         if (j.contains("size")) {
             const auto& s = j["size"];
-            if (s.is_number_integer()) {
+            // Within +-1e6: a larger whole number would wrap on its way to an int.
+            const auto pixels = [](const json& v) {
+                return v.is_number_integer() && std::fabs(v.get<double>()) <= 1e6;
+            };
+            if (pixels(s)) {
                 req.render.width = req.render.height = s.get<int>();
-            } else if (s.is_array() && s.size() == 2 && s[0].is_number_integer() &&
-                       s[1].is_number_integer()) {
+            } else if (s.is_array() && s.size() == 2 && pixels(s[0]) && pixels(s[1])) {
                 req.render.width = s[0].get<int>();
                 req.render.height = s[1].get<int>();
             } else {

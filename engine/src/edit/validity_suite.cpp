@@ -1,4 +1,5 @@
 // Reading a validity suite (validity.h; the format is in docs/metric-check.md).
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -79,7 +80,9 @@ class SuiteReader {
             c.of = text(j, "grain", where);
             c.amplitude = j.value("amplitude", 0.5);
             if (!(c.amplitude > 0 && c.amplitude <= 1)) fail(where, "'amplitude' lies in (0, 1]");
-            c.seed = j.value("seed", 1);
+            if (j.contains("seed") && !j["seed"].is_number_unsigned())
+                fail(where, "'seed' is a whole number >= 0");
+            c.seed = j.value("seed", std::uint64_t(1));
         } else if (j.contains("noise")) {
             c.kind = ValidityCandidate::Kind::Noise;
             if (!j["noise"].is_number_unsigned()) fail(where, "'noise' is a seed (>= 0)");
@@ -90,7 +93,8 @@ class SuiteReader {
             c.kind = ValidityCandidate::Kind::Shift;
             const auto& s = j["shift"];
             if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() ||
-                !s[1].is_number_integer())
+                !s[1].is_number_integer() || std::fabs(s[0].get<double>()) > 1e6 ||
+                std::fabs(s[1].get<double>()) > 1e6)
                 fail(where, "'shift' is [dx, dy] in whole pixels");
             c.dx = s[0].get<int>();
             c.dy = s[1].get<int>();
@@ -179,7 +183,9 @@ ValiditySuite loadValiditySuite(const std::filesystem::path& path) {
     }
     const SuiteReader r(path);
     r.allowOnly(j, "suite", {"version", "about", "cases"});
-    if (j.value("version", 0) != 1) r.fail("version", "must be 1");
+    if (!j.contains("version") || !j["version"].is_number_integer() ||
+        j["version"].get<double>() != 1)
+        r.fail("version", "must be 1");
     if (!j.contains("cases") || !j["cases"].is_array() || j["cases"].empty())
         r.fail("cases", "must be a non-empty array");
     ValiditySuite suite;
