@@ -1,7 +1,5 @@
 #include "clip_handles.h"
 
-#include <QCheckBox>
-#include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QUndoStack>
@@ -21,28 +19,16 @@ double dot(const QPointF& a, const QPointF& b) { return a.x() * b.x() + a.y() * 
 }  // namespace
 
 ClipHandles::ClipHandles(ViewportWidget* viewport, StudioModel* model)
-    : QWidget(viewport), viewport_(viewport), model_(model) {
-    setAttribute(Qt::WA_NoSystemBackground);
-    setGeometry(viewport->rect());
-    viewport->installEventFilter(this);
+    : ViewportOverlay(viewport, model) {
     connect(model_, &StudioModel::clippingChanged, this, [this] { update(); });
     connect(model_, &StudioModel::cameraChanged, this, [this] { update(); });
-    hide();
 }
 
 QCheckBox* ClipHandles::makeToggle(QWidget* parent) {
-    auto* box = new QCheckBox(tr("Clip handles"), parent);
-    box->setObjectName("clip-handles");
-    box->setToolTip(
+    return ViewportOverlay::makeToggle(
+        parent, tr("Clip handles"), "clip-handles",
         tr("Drag the crop box's faces and the clip planes in the view (set them up under "
            "Clipping...); off the handles the view still turns"));
-    connect(box, &QCheckBox::toggled, this, &QWidget::setVisible);
-    return box;
-}
-
-bool ClipHandles::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == viewport_ && event->type() == QEvent::Resize) setGeometry(viewport_->rect());
-    return QWidget::eventFilter(watched, event);
 }
 
 std::optional<QPointF> ClipHandles::toWidget(const Point3& p) const {

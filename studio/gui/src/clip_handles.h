@@ -5,19 +5,14 @@
 // normal, by the drag's screen motion along the axis's screen direction converted to mm; the
 // view renders at reduced resolution meanwhile and the release is one undo step. A press off
 // the handles goes on to the view (it still orbits); with the toggle off the layer is hidden.
-#include <QWidget>
 #include <optional>
 
 #include "clip_geometry.h"
-
-class QCheckBox;
+#include "viewport_overlay.h"
 
 namespace tfs::gui {
 
-class StudioModel;
-class ViewportWidget;
-
-class ClipHandles : public QWidget {
+class ClipHandles : public ViewportOverlay {
     Q_OBJECT
   public:
     ClipHandles(ViewportWidget* viewport, StudioModel* model);
@@ -35,7 +30,6 @@ class ClipHandles : public QWidget {
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
-    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     [[nodiscard]] std::optional<QPointF> toWidget(const Point3& p) const;
@@ -44,8 +38,6 @@ class ClipHandles : public QWidget {
     /// refuse (the box off the volume) leaves the last one.
     void dragTo(const QPointF& at);
 
-    ViewportWidget* viewport_;
-    StudioModel* model_;
     bool dragging_ = false;
     ClipHandle handle_;
     QPointF pressAt_;

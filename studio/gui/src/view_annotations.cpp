@@ -1,7 +1,5 @@
 #include "view_annotations.h"
 
-#include <QCheckBox>
-#include <QEvent>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -12,27 +10,15 @@
 namespace tfs::gui {
 
 ViewAnnotations::ViewAnnotations(ViewportWidget* viewport, StudioModel* model)
-    : QWidget(viewport), viewport_(viewport), model_(model) {
+    : ViewportOverlay(viewport, model) {
     setAttribute(Qt::WA_TransparentForMouseEvents);  // the viewport still orbits and zooms
-    setAttribute(Qt::WA_NoSystemBackground);
-    setGeometry(viewport->rect());
-    viewport->installEventFilter(this);
-    hide();
 }
 
 QCheckBox* ViewAnnotations::makeToggle(QWidget* parent) {
-    auto* box = new QCheckBox(tr("Letters"), parent);
-    box->setObjectName("view-annotations");
-    box->setToolTip(
+    return ViewportOverlay::makeToggle(
+        parent, tr("Letters"), "view-annotations",
         tr("Patient direction letters at the edges and a scale bar in mm (orthographic "
            "views); volume axes (+X, ...) when the file has no patient frame"));
-    connect(box, &QCheckBox::toggled, this, &QWidget::setVisible);
-    return box;
-}
-
-bool ViewAnnotations::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == viewport_ && event->type() == QEvent::Resize) setGeometry(viewport_->rect());
-    return QWidget::eventFilter(watched, event);
 }
 
 void ViewAnnotations::paintEvent(QPaintEvent*) {

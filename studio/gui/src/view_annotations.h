@@ -3,16 +3,11 @@
 // letters and bar length as `render --orientation-marker --scale-bar` (tfs/render/annotations.h),
 // drawn at the screen's resolution on a transparent layer over the viewport. Only on screen:
 // exports take the CLI's flags.
-#include <QWidget>
-
-class QCheckBox;
+#include "viewport_overlay.h"
 
 namespace tfs::gui {
 
-class StudioModel;
-class ViewportWidget;
-
-class ViewAnnotations : public QWidget {
+class ViewAnnotations : public ViewportOverlay {
     Q_OBJECT
   public:
     /// Lies over `viewport` (following its size), off until the toggle turns it on.
@@ -22,11 +17,6 @@ class ViewAnnotations : public QWidget {
 
   protected:
     void paintEvent(QPaintEvent* event) override;
-    bool eventFilter(QObject* watched, QEvent* event) override;
-
-  private:
-    ViewportWidget* viewport_;
-    StudioModel* model_;
 };
 
 }  // namespace tfs::gui
