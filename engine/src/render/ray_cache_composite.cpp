@@ -35,6 +35,31 @@ namespace {
 
 // Lanes: F holds one float per LUT, M a mask of finished lanes (GCC/Clang vector extensions; on
 // plain x86-64 an 8-lane vector is two SSE registers).
+typedef float Float4 __attribute__((vector_size(16)));
+typedef float Float8 __attribute__((vector_size(32)));
+typedef float Float16 __attribute__((vector_size(64)));
+typedef std::int32_t Mask4 __attribute__((vector_size(16)));
+typedef std::int32_t Mask8 __attribute__((vector_size(32)));
+typedef std::int32_t Mask16 __attribute__((vector_size(64)));
+
+template <class FloatLanes, class MaskLanes, int W>
+struct VectorLanes {
+    using F = FloatLanes;
+    using M = MaskLanes;
+    TFS_INLINE static bool all(M m) {
+        std::int32_t a = -1;
+        for (int i = 0; i < W; ++i) a &= m[i];
+        return a != 0;
+    }
+    TFS_INLINE static float lane(F v, int i) { return v[i]; }
+    /// Lanes from `count` on set: lanes without a LUT count as terminated from the start.
+    TFS_INLINE static M from(int count) {
+        M m{};
+        for (int i = count; i < W; ++i) m[i] = -1;
+        return m;
+    }
+};
+
 template <int W>
 struct Lanes;
 template <>
@@ -46,50 +71,11 @@ struct Lanes<1> {
     TFS_INLINE static M from(int) { return false; }
 };
 template <>
-struct Lanes<4> {
-    typedef float F __attribute__((vector_size(16)));
-    typedef std::int32_t M __attribute__((vector_size(16)));
-    TFS_INLINE static bool all(M m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
-    TFS_INLINE static float lane(F v, int i) { return v[i]; }
-    /// Lanes from `count` on set: lanes without a LUT count as terminated from the start.
-    TFS_INLINE static M from(int count) {
-        M m{};
-        for (int i = count; i < int(sizeof(M) / sizeof(std::int32_t)); ++i) m[i] = -1;
-        return m;
-    }
-};
+struct Lanes<4> : VectorLanes<Float4, Mask4, 4> {};
 template <>
-struct Lanes<8> {
-    typedef float F __attribute__((vector_size(32)));
-    typedef std::int32_t M __attribute__((vector_size(32)));
-    TFS_INLINE static bool all(M m) {
-        return (m[0] & m[1] & m[2] & m[3] & m[4] & m[5] & m[6] & m[7]) != 0;
-    }
-    TFS_INLINE static float lane(F v, int i) { return v[i]; }
-    /// Lanes from `count` on set: lanes without a LUT count as terminated from the start.
-    TFS_INLINE static M from(int count) {
-        M m{};
-        for (int i = count; i < int(sizeof(M) / sizeof(std::int32_t)); ++i) m[i] = -1;
-        return m;
-    }
-};
+struct Lanes<8> : VectorLanes<Float8, Mask8, 8> {};
 template <>
-struct Lanes<16> {
-    typedef float F __attribute__((vector_size(64)));
-    typedef std::int32_t M __attribute__((vector_size(64)));
-    TFS_INLINE static bool all(M m) {
-        std::int32_t a = -1;
-        for (int i = 0; i < 16; ++i) a &= m[i];
-        return a != 0;
-    }
-    TFS_INLINE static float lane(F v, int i) { return v[i]; }
-    /// Lanes from `count` on set: lanes without a LUT count as terminated from the start.
-    TFS_INLINE static M from(int count) {
-        M m{};
-        for (int i = count; i < int(sizeof(M) / sizeof(std::int32_t)); ++i) m[i] = -1;
-        return m;
-    }
-};
+struct Lanes<16> : VectorLanes<Float16, Mask16, 16> {};
 
 // Lane-wise select (a plain one for W = 1).
 template <class F, class M>
