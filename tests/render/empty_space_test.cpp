@@ -68,15 +68,7 @@ TEST(EmptySpace, SameImageUnshadedWithLowEarlyTerminationAndOneThread) {
 
 TEST(EmptySpace, SameImageForATwoDimensionalTf) {
     const PreparedVolume vol(test::nestedShellCore(48));
-    TransferFunction2D tf;
-    TriangleWidget w;
-    w.value = 1500;
-    w.width = 900;
-    w.height = 400;
-    w.baseWidth = 200;
-    w.rgb = {1.0f, 0.9f, 0.8f};
-    w.maxOpacity = 0.8;
-    tf.widgets.push_back(w);
+    const TransferFunction2D tf = test::triangleTf(1500, 900, 400, 200, 0.8, {1.0f, 0.9f, 0.8f});
     RenderSettings s;
     s.width = s.height = 64;
     expectSameWithAndWithoutSkipping(vol, tf, view(50, -30), s);

@@ -18,21 +18,8 @@ constexpr double kMeanTol = 0.5;
 constexpr int kMaxTol = 12;
 
 TransferFunction2D boneWidgetTf() {
-    TransferFunction2D tf;
-    TriangleWidget w;
-    w.value = 1500;
-    w.width = 1200;
-    w.height = 400;
-    w.baseWidth = 300;
-    w.rgb = {1.0f, 0.9f, 0.8f};
-    w.maxOpacity = 0.8;
-    tf.widgets.push_back(w);
-    w.value = 500;
-    w.width = 500;
-    w.baseWidth = 150;
-    w.rgb = {0.9f, 0.5f, 0.4f};
-    w.maxOpacity = 0.15;
-    tf.widgets.push_back(w);
+    TransferFunction2D tf = test::triangleTf(1500, 1200, 400, 300, 0.8, {1.0f, 0.9f, 0.8f});
+    tf.widgets.push_back(test::triangleTf(500, 500, 400, 150, 0.15, {0.9f, 0.5f, 0.4f}).widgets[0]);
     return tf;
 }
 

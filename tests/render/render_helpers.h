@@ -23,6 +23,22 @@ inline TransferFunction1D bandTf(double lo, double hi, double ramp, double alpha
     return tf;
 }
 
+/// A 2D TF of one Kniss triangle widget: apex at `value` (width at the top, `height` up the
+/// gradient axis), `baseWidth` at gradient 0.
+inline TransferFunction2D triangleTf(double value, double width, double height, double baseWidth,
+                                     double maxOpacity, Rgb rgb) {
+    TriangleWidget w;
+    w.value = value;
+    w.width = width;
+    w.height = height;
+    w.baseWidth = baseWidth;
+    w.rgb = rgb;
+    w.maxOpacity = maxOpacity;
+    TransferFunction2D tf;
+    tf.widgets.push_back(w);
+    return tf;
+}
+
 struct Blob {
     double area = 0;        ///< pixels differing from the background
     double cx = 0, cy = 0;  ///< centroid

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "render_helpers.h"
 #include "test_paths.h"
 #include "tfs/io/volume_io.h"
 #include "tfs/render/histogram.h"
@@ -90,15 +91,8 @@ TEST_F(SampleCtLayouts, DirectPathImagesWithinAGreyLevel) {
 }
 
 TEST_F(SampleCtLayouts, TwoDimensionalTfAndCachedPathWithinAGreyLevel) {
-    TransferFunction2D tf;
-    TriangleWidget w;
-    w.value = 1200;
-    w.width = 1600;
-    w.height = 0.9 * exact_->gradientMax();
-    w.baseWidth = 300;
-    w.rgb = {1.0f, 0.95f, 0.85f};
-    w.maxOpacity = 0.7;
-    tf.widgets.push_back(w);
+    const TransferFunction2D tf =
+        test::triangleTf(1200, 1600, 0.9 * exact_->gradientMax(), 300, 0.7, {1.0f, 0.95f, 0.85f});
     RenderSettings s;
     s.width = s.height = 96;
     Camera c;
