@@ -40,9 +40,9 @@ class RayCache {
     /// whole cache, which costs more than compositing it. A pass takes up to kBatch LUTs with
     /// AVX-512, 8 with AVX2, 4 otherwise, fewer on a large grid (one for a 2D TF's default
     /// 65,536 cells, whose interleaved table would leave the cache), and at most `maxLanes`
-    /// (1, 4, 8 or 16: the tests compare the widths). An attribution with sources > 0 asks for `visible`
-    /// (resized to one per LUT). Throws Error as render, and for visibility asked for without
-    /// `visible`.
+    /// (1, 4, 8 or 16: the tests compare the widths). An attribution with sources > 0 asks for
+    /// `visible` (resized to one per LUT). Throws Error as render, and for visibility asked for
+    /// without `visible`.
     [[nodiscard]] std::vector<Image> renderBatch(std::span<const Lut* const> luts, int threads,
                                                  const VisibilityAttribution& attribution,
                                                  std::vector<VisibleWeights>* visible,
