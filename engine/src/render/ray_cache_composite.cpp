@@ -314,9 +314,7 @@ int widestLanes() {
 void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count, int threads,
                    const VisibilityAttribution& attribution, Image* images, VisibleWeights* visible,
                    int maxLanes) {
-    if (count < 1 || count > RayCache::kBatch)
-        throw Error("RayCache: a batch of 1 to " + std::to_string(RayCache::kBatch) +
-                    " LUTs is composited");
+    if (count < 1) return;
     if (attribution.sources < 0)
         throw Error("RayCache::render: a visibility attribution with a negative source count");
     // A lane is tested for termination after blocks only other lanes see, where its
@@ -325,9 +323,9 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
     const bool stopsAtOnce = 1.0f - cache.settings.earlyTermination >= 1.0f;
     // The interleaved table holds 16 bytes a cell and lane; past 2 MiB its lookups leave the
     // second-level cache (a 2D TF's 65,536 cells take 1 MiB a lane).
-    const std::size_t domainCells = std::size_t(cache.domain.valueBins) * cache.domain.gradientBins;
-    const int fits =
-        int(std::clamp<std::size_t>((std::size_t(2) << 20) / (domainCells * 16 + 1), 1, 16));
+    const std::size_t cells = std::size_t(cache.domain.valueBins) * cache.domain.gradientBins;
+    if (cells == 0) throw Error("RayCache::render: a LUT domain without cells");
+    const int fits = int(std::clamp<std::size_t>((std::size_t(2) << 20) / (cells * 16), 1, 16));
     const int widest =
         stopsAtOnce ? 1 : std::clamp(std::min({maxLanes, widestLanes(), fits}), 1, 16);
     if (count > widest) {
@@ -349,7 +347,6 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
             throw Error("RayCache::render: the LUT's domain differs from the cache's");
         tables.push_back(makeCompositeTable(*luts[l], cache.stepLength, cache.unitDistance));
     }
-    const std::size_t cells = tables.front().entries.size();
     const int sources = attribution.sources;
     if (sources > 0 && attribution.shares.size() != cells * sources)
         throw Error("RayCache::render: the visibility attribution is for another LUT domain");
@@ -397,7 +394,6 @@ void compositeLuts(const RayCacheData& cache, const Lut* const* luts, int count,
                     count,
                     images,
                     sources > 0 ? visible : nullptr};
-    if (cells == 0) throw Error("RayCache::render: a LUT domain without cells");
     if (count == 1)
         compositeWith<1>(pass, columns, tables.front().entries.front().data());
     else if (count <= 4)
@@ -435,13 +431,10 @@ std::vector<Image> RayCache::renderBatch(std::span<const Lut* const> luts, int t
         if (!visible) throw Error("RayCache::renderBatch: visibility asked for without weights");
         visible->resize(luts.size());
     }
-    const int n = threads > 0 ? threads : impl_->settings.threads;
-    for (std::size_t first = 0; first < luts.size(); first += kBatch) {
-        const int count = static_cast<int>(std::min<std::size_t>(kBatch, luts.size() - first));
-        render_detail::compositeLuts(
-            *impl_, luts.data() + first, count, n, attribution, images.data() + first,
-            attribution.sources > 0 ? visible->data() + first : nullptr, maxLanes);
-    }
+    render_detail::compositeLuts(*impl_, luts.data(), static_cast<int>(luts.size()),
+                                 threads > 0 ? threads : impl_->settings.threads, attribution,
+                                 images.data(), attribution.sources > 0 ? visible->data() : nullptr,
+                                 maxLanes);
     return images;
 }
 

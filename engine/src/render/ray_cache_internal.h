@@ -43,7 +43,7 @@ struct RayCacheData {
     std::vector<TileCache> tiles;
 };
 
-/// Renders `count` LUTs (at most RayCache::kBatch) into images[0, count) and, with an
+/// Renders `count` LUTs into images[0, count) and, with an
 /// attribution of sources > 0, visible[0, count), in passes of at most `maxLanes` LUTs (and at
 /// most what the CPU has registers for). Each image is bit for bit the one a pass for its LUT
 /// alone gives. Throws Error as RayCache::render.
