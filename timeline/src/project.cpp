@@ -162,6 +162,12 @@ Camera parseCamera(const json& j, const std::string& what, const std::string& fi
 }
 
 // Indices and counts: whole numbers only (a 1.5 would be truncated to 1 without a word).
+// A JSON whole number within +-bound: only those have an int to become (converting a fraction
+// or a number no int holds is undefined; a huge whole number would wrap into range).
+bool wholeWithin(const json& v, double bound) {
+    return v.is_number_integer() && std::fabs(v.get<double>()) <= bound;
+}
+
 std::vector<int> wholeNumbers(const json& object, const char* key, const std::string& what,
                               const std::string& field) {
     std::vector<int> out;
@@ -169,7 +175,7 @@ std::vector<int> wholeNumbers(const json& object, const char* key, const std::st
     const json& list = object[key];
     if (!list.is_array()) throw InputError(what, field + "." + key + ": must be an array");
     for (const json& x : list) {
-        if (!x.is_number_integer() || std::fabs(x.get<double>()) > 1e6)
+        if (!wholeWithin(x, 1e6))
             throw InputError(what,
                              field + "." + key + ": must hold keyframe indices, got " + x.dump());
         out.push_back(x.get<int>());
@@ -248,8 +254,7 @@ void parseV1Keyframes(const json& j, const std::filesystem::path& folder, const 
                                  what + ": " + field + ".method");
         if (segments[s].contains("frames")) {
             const json& f = segments[s]["frames"];
-            if (!f.is_number_integer() ||
-                std::fabs(f.get<double>()) > double(kMaxSegmentFrames) * 10)
+            if (!wholeWithin(f, double(kMaxSegmentFrames) * 10))
                 throw InputError(what, field + ".frames: must be a whole number in [1, " +
                                            std::to_string(kMaxSegmentFrames) + "]");
             seg.frames = f.get<int>();
@@ -447,15 +452,12 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
         a.volume = resolve(folder, j["volume"].get<std::string>());
         if (j.contains("camera")) a.camera = parseCamera(j["camera"], what, "camera", a.view);
         if (j.contains("size")) {
-            // Whole numbers within +-1e6 only: a fraction or a huge number has no int to become
-            // (validate() then names the allowed range).
-            const auto pixels = [](const json& v) {
-                return v.is_number_integer() && std::fabs(v.get<double>()) <= 1e6;
-            };
+            // validate() then names the allowed range.
             const json& s = j["size"];
-            if (pixels(s))
+            if (wholeWithin(s, 1e6))
                 a.width = a.height = s.get<int>();
-            else if (s.is_array() && s.size() == 2 && pixels(s[0]) && pixels(s[1])) {
+            else if (s.is_array() && s.size() == 2 && wholeWithin(s[0], 1e6) &&
+                     wholeWithin(s[1], 1e6)) {
                 a.width = s[0].get<int>();
                 a.height = s[1].get<int>();
             } else
@@ -485,7 +487,7 @@ Animation parseProject(const std::string& text, const std::filesystem::path& fol
         if (j.contains("fisheye")) {
             Fisheye f;
             const json& focus = j["fisheye"].contains("focus") ? j["fisheye"]["focus"] : json(0);
-            if (!focus.is_number_integer() || std::fabs(focus.get<double>()) > 1e6)
+            if (!wholeWithin(focus, 1e6))
                 throw InputError(what,
                                  "fisheye.focus: must be a keyframe index, got " + focus.dump());
             f.focus = focus.get<int>();

@@ -21,6 +21,12 @@ namespace {
 
 using nlohmann::json;
 
+// A JSON whole number within +-bound: only those have an int to become (converting a fraction
+// or a number no int holds is undefined; a huge whole number would wrap into range).
+bool wholeWithin(const json& v, double bound) {
+    return v.is_number_integer() && std::fabs(v.get<double>()) <= bound;
+}
+
 class SpecReader {
   public:
     SpecReader(std::filesystem::path base, std::string what)
@@ -136,9 +142,7 @@ class SpecReader {
         if (!v.is_array() || v.size() != 4) fail(at, "a rect is [x, y, width, height]");
         PixelRect r;
         for (int q = 0; q < 4; ++q) {
-            if (!v[q].is_number_integer() || v[q].get<double>() < -65536 ||
-                v[q].get<double>() > 65536)
-                fail(at, "rect values must be whole pixels");
+            if (!wholeWithin(v[q], 65536)) fail(at, "rect values must be whole pixels");
             r[q] = v[q].get<int>();
         }
         return referenced(where, key, [&] { return rectangleMask(w, h, r); });
@@ -296,13 +300,10 @@ EditSpec parseEditSpec(const std::string& text, const std::filesystem::path& bas
         if (j.contains("camera")) req.camera = r.camera(j["camera"], "camera", spec.view);
         if (j.contains("size")) {
             const auto& s = j["size"];
-            // Within +-1e6: a larger whole number would wrap on its way to an int.
-            const auto pixels = [](const json& v) {
-                return v.is_number_integer() && std::fabs(v.get<double>()) <= 1e6;
-            };
-            if (pixels(s)) {
+            if (wholeWithin(s, 1e6)) {
                 req.render.width = req.render.height = s.get<int>();
-            } else if (s.is_array() && s.size() == 2 && pixels(s[0]) && pixels(s[1])) {
+            } else if (s.is_array() && s.size() == 2 && wholeWithin(s[0], 1e6) &&
+                       wholeWithin(s[1], 1e6)) {
                 req.render.width = s[0].get<int>();
                 req.render.height = s[1].get<int>();
             } else {
