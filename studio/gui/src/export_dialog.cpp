@@ -167,6 +167,12 @@ void ExportDialog::browseStill() {
     saveStill(path.endsWith(".png", Qt::CaseInsensitive) ? path : path + ".png");
 }
 
+void ExportDialog::showFailure(const QString& error) {
+    lastError_ = error;
+    status_->setText(error);
+    emit failed(error);
+}
+
 bool ExportDialog::saveStill(const QString& path) {
     if (stillRunning_) return false;
     if (!studio_->volume() || !studio_->targetTf()) {
@@ -197,9 +203,7 @@ bool ExportDialog::saveStill(const QString& path) {
                 self->stillRunning_ = false;
                 self->still_->setEnabled(true);
                 if (!error.isEmpty()) {
-                    self->lastError_ = error;
-                    self->status_->setText(error);
-                    emit self->failed(error);
+                    self->showFailure(error);
                 } else {
                     self->status_->setText(tr("Wrote %1").arg(path));
                     emit self->stillSaved(path);
@@ -285,9 +289,7 @@ bool ExportDialog::startExport() {
                 if (cancelled) {
                     self->status_->setText(tr("Cancelled: nothing was written"));
                 } else if (!error.isEmpty()) {
-                    self->lastError_ = error;
-                    self->status_->setText(error);
-                    emit self->failed(error);
+                    self->showFailure(error);
                 } else {
                     self->status_->setText(tr("Wrote %1").arg(path));
                     emit self->exported(path);
@@ -296,9 +298,7 @@ bool ExportDialog::startExport() {
         });
         return true;
     } catch (const std::exception& e) {
-        lastError_ = QString::fromStdString(e.what());
-        status_->setText(lastError_);
-        emit failed(lastError_);
+        showFailure(QString::fromStdString(e.what()));
         return false;
     }
 }

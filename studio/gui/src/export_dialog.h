@@ -69,6 +69,8 @@ class ExportDialog : public QDialog {
     void browseStill();
     void syncSizeBoxes();
     void setRunning(bool running);
+    /// Keeps and shows `error`, and reports it (failed()).
+    void showFailure(const QString& error);
 
     StudioModel* studio_;
     TimelineModel* timeline_;
