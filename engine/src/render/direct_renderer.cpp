@@ -41,7 +41,7 @@ class DirectPass {
         }
         if (settings.skipEmptySpace) {
             fine_ = fineLevel(v.blocks, transparentBlocks(v.blocks, table));
-            coarse_ = coarseLevel(fine_, 4);
+            coarse_ = coarseLevel(fine_, 2);  // 32 cells a block
             box_ = visibleBox(v.blocks, fine_.skipped);
         }
     }

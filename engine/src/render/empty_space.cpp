@@ -44,15 +44,16 @@ std::vector<std::uint8_t> unsupportedBlocks(const BlockGrid& grid, const LutDoma
 
 SkipLevel fineLevel(const BlockGrid& grid, std::vector<std::uint8_t> skipped) {
     SkipLevel level;
-    level.size = kSkipBlock;
+    level.shift = kSkipShift;
     level.blocks = grid.blocks;
     level.skipped = std::move(skipped);
     return level;
 }
 
-SkipLevel coarseLevel(const SkipLevel& fine, int factor) {
+SkipLevel coarseLevel(const SkipLevel& fine, int factorShift) {
     SkipLevel c;
-    c.size = fine.size * factor;
+    c.shift = fine.shift + factorShift;
+    const int factor = 1 << factorShift;
     for (int q = 0; q < 3; ++q) c.blocks[q] = (fine.blocks[q] + factor - 1) / factor;
     c.skipped.assign(std::size_t(c.blocks[0]) * c.blocks[1] * c.blocks[2], 1);
     for (int bz = 0; bz < fine.blocks[2]; ++bz)

@@ -69,22 +69,28 @@ inline std::size_t blockAt(const BlockGrid& grid, const std::array<float, 3>& p,
     return grid.index(cell[0] / kSkipBlock, cell[1] / kSkipBlock, cell[2] / kSkipBlock);
 }
 
-/// Skip flags of one render over blocks of `size` cells (a multiple of kSkipBlock): the fine
-/// level is the block grid's, a coarse one crosses empty space in fewer, longer jumps.
+/// Cells per block edge as a power of two (kSkipBlock = 1 << kSkipShift): a ray looks up its
+/// block at every block it crosses, where shifts cost far less than divisions.
+constexpr int kSkipShift = 3;
+static_assert(kSkipBlock == 1 << kSkipShift);
+
+/// Skip flags of one render over blocks of 2^`shift` cells (a multiple of kSkipBlock): the
+/// fine level is the block grid's, a coarse one crosses empty space in fewer, longer jumps.
 struct SkipLevel {
-    int size = kSkipBlock;
+    int shift = kSkipShift;
     std::array<int, 3> blocks{};
     std::vector<std::uint8_t> skipped;
 
+    /// The block of a cell (cells are never negative).
     [[nodiscard]] std::size_t index(const std::array<int, 3>& cell) const {
-        return (std::size_t(cell[2] / size) * blocks[1] + cell[1] / size) * blocks[0] +
-               cell[0] / size;
+        return (std::size_t(cell[2] >> shift) * blocks[1] + (cell[1] >> shift)) * blocks[0] +
+               (cell[0] >> shift);
     }
 };
 /// The fine level from per-block flags of `grid`.
 SkipLevel fineLevel(const BlockGrid& grid, std::vector<std::uint8_t> skipped);
-/// Blocks of `factor`^3 fine blocks, skipped where all of theirs are.
-SkipLevel coarseLevel(const SkipLevel& fine, int factor);
+/// Blocks of 2^`factorShift` fine blocks along each axis, skipped where all of theirs are.
+SkipLevel coarseLevel(const SkipLevel& fine, int factorShift);
 
 /// The cell fetch() reads for position p (voxel-index coordinates).
 inline std::array<int, 3> cellAt(const BlockGrid& grid, const std::array<float, 3>& p) {
@@ -104,14 +110,14 @@ inline int stepsInsideBlock(const SkipLevel& level, const std::array<float, 3>& 
                             const std::array<int, 3>& cell) {
     float steps = 1e9f;
     for (int q = 0; q < 3; ++q) {
-        const int b = cell[q] / level.size;
+        const int b = cell[q] >> level.shift;
         if (inverseStep[q] > 0.0f) {
             // The last block also holds the positions clamped into its last cell.
             if (b + 1 < level.blocks[q])
-                steps = std::min(steps, (float((b + 1) * level.size) - p[q]) * inverseStep[q]);
+                steps = std::min(steps, (float((b + 1) << level.shift) - p[q]) * inverseStep[q]);
         } else if (inverseStep[q] < 0.0f) {
             // Positions below 0 are clamped into block 0.
-            if (b > 0) steps = std::min(steps, (float(b * level.size) - p[q]) * inverseStep[q]);
+            if (b > 0) steps = std::min(steps, (float(b << level.shift) - p[q]) * inverseStep[q]);
         }
     }
     // Position p + n * step stays inside while n < steps. A hundredth of a step of margin
