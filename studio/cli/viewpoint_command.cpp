@@ -1,5 +1,6 @@
-// `tfstudio-cli viewpoint VOLUME --tf TF.json [--candidates 64] [--json] [--sheet SHEET.png]`:
-// the best camera by viewpoint entropy, for the whole TF or for features selected on views.
+// `tfstudio-cli viewpoint VOLUME --tf TF.json [--candidates 64] [--crop ...] [--clip ...]
+// [--json] [--sheet SHEET.png]`: the best camera by viewpoint entropy, for the whole TF or for
+// features selected on views, of what the clipping keeps.
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -13,8 +14,9 @@ namespace tfs::cli {
 namespace {
 
 struct ViewpointArgs {
-    std::string volume, tf, sheet;
-    std::vector<std::string> features;
+    std::string volume, tf, sheet, crop;
+    std::vector<std::string> features, clips;
+    bool cap = false;
     int candidates = 64, grid = 48, sheetCount = 0, tile = 128, columns = 8, threads = 0;
     int show = 5;
     double zoom = 1.0, samples = 2.0;
@@ -60,7 +62,9 @@ void run(const ViewpointArgs& a) {
     const TransferFunction tf = loadTransferFunction(a.tf);
     std::vector<SelectedFeature> features;
     for (const auto& f : a.features) features.push_back(parseFeature(f, a.zoom));
+    const Clipping clipping = parseClipping(a.crop, a.clips, a.cap);
     const Volume volume = a.volumeOptions.load(a.volume);
+    validateClipping(clipping, volume);
     const auto since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
@@ -74,6 +78,7 @@ void run(const ViewpointArgs& a) {
     options.zoom = a.zoom;
     options.settings.threads = a.threads;
     options.settings.samplesPerVoxel = a.samples;
+    options.settings.clipping = clipping;
     const Lut lut = buildLut(tf, prepared.lutDomain(options.settings, is2D(tf)));
     const ViewpointResult result = features.empty()
                                        ? findBestViewpoint(prepared, lut, options)
@@ -133,6 +138,11 @@ void addViewpointCommand(CLI::App& app) {
     sub->add_option("--tile", a->tile, "Sheet tile size in pixels (default 128)");
     sub->add_option("--columns", a->columns, "Sheet columns (default 8)");
     sub->add_option("--show", a->show, "Ranked views printed (default 5)");
+    sub->add_option("--crop", a->crop, "Crop box x0,x1,y0,y1,z0,z1 (world mm)");
+    sub->add_option("--clip", a->clips,
+                    "Clip plane nx,ny,nz,d keeping n.x >= d (world mm); repeat for up to 6")
+        ->allow_extra_args(false);
+    sub->add_flag("--cap", a->cap, "Shade the cut surfaces on the sheet with the cut's normal");
     sub->add_option("--samples-per-voxel", a->samples, "Ray samples per voxel for the sheet");
     addThreadsOption(*sub, a->threads);
     sub->add_flag("--json", a->json, "Machine-readable output (every candidate, ranked)");

@@ -82,6 +82,11 @@ TEST_F(SelectTest, ViewpointPrintsACameraAndRejectsAMissingTf) {
     EXPECT_TRUE(j.dump().find("azimuth") != std::string::npos) << r.out;
     expectBadInput(run("viewpoint " + quote(vol) + " --tf " + quote(dir_ / "missing.json")),
                    "missing.json");
+    // Clipping: a corner of air leaves nothing to rank; a box off the volume is refused.
+    const std::string ranked = "viewpoint " + quote(vol) + " --tf " + quote(t) + " --candidates 8";
+    ASSERT_EQ(run(ranked + " --clip 1,0,0,5").exitCode, 0);
+    expectBadInput(run(ranked + " --crop 0,2,0,2,0,2"), "clipping keeps");
+    expectBadInput(run(ranked + " --crop 500,501,0,1,0,1"), "outside the volume");
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ class CameraTest : public QObject {
     void viewButtonsAreUndoable();
     void middleDragPans();
     void bestViewpointReportsTheShownAngles();
+    void bestViewpointRanksWhatTheClippingKeeps();
     void resetReturnsToTheOpeningView();
     void openingAVolumeShowsItsStandardView();
     void cleanupTestCase();
@@ -193,6 +194,30 @@ void CameraTest::bestViewpointReportsTheShownAngles() {
     if (std::abs(shown.elevation) < 89.0) QVERIFY(dot(f.up, up) > 0.0);
     QVERIFY(rendersIdle(*window_));
     model->undoStack()->undo();
+    QVERIFY(rendersIdle(*window_));
+}
+
+// The search gets the view's clipping: a crop box around a corner of air leaves it nothing to
+// rank (it once searched the whole volume and turned the camera anyway).
+void CameraTest::bestViewpointRanksWhatTheClippingKeeps() {
+    StudioModel* model = window_->model();
+    EditWorkspace* edit = window_->editWorkspace();
+    const Volume& v = model->volume()->volume();
+    Clipping corner;
+    corner.box = CropBox{
+        {v.origin[0], v.origin[0] + 8, v.origin[1], v.origin[1] + 8, v.origin[2], v.origin[2] + 8}};
+    model->setClipping(corner);
+    QVERIFY(rendersIdle(*window_));
+    const Camera before = model->camera();
+    const int steps = model->undoStack()->index();
+    QSignalSpy errors(model, &StudioModel::error);
+    edit->bestViewpoint();
+    QVERIFY(waitUntil([&] { return errors.count() > 0; }, 60000));
+    const QString message = errors.front().front().toString();
+    QVERIFY2(message.contains("clipping keeps"), qPrintable(message));
+    QCOMPARE(model->undoStack()->index(), steps);
+    QVERIFY(sameCamera(model->camera(), before));
+    model->setClipping({});
     QVERIFY(rendersIdle(*window_));
 }
 

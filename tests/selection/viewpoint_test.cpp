@@ -124,6 +124,41 @@ TEST(Viewpoint, BestViewOfTwoSpheresIsAcrossTheirAxis) {
     EXPECT_GT(across / nAcross, along / nAlong + 0.02);
 }
 
+// Mean score of the views across the spheres' axis (x) minus that of the views along it.
+double acrossMinusAlong(const ViewpointResult& r) {
+    double across = 0, along = 0;
+    int nAcross = 0, nAlong = 0;
+    for (const auto& v : r.ranked) {
+        const double a = angleDeg(toEye(v.camera), {1, 0, 0});
+        if (a > 75 && a < 105) across += v.score, ++nAcross;
+        if (a < 30 || a > 150) along += v.score, ++nAlong;
+    }
+    EXPECT_GT(nAcross, 0);
+    EXPECT_GT(nAlong, 0);
+    return across / std::max(nAcross, 1) - along / std::max(nAlong, 1);
+}
+
+// A clip plane through the middle leaves one sphere: nothing hides anything any more, so views
+// along the old axis score like views across it, where unclipped they score lower. The search
+// once ignored clipping and still ranked the sphere the user had cut away.
+TEST(Viewpoint, WhatClippingCutsAwayNeitherCountsNorHides) {
+    Scene s;
+    ViewpointOptions o;
+    o.settings = s.settings;
+    EXPECT_GT(acrossMinusAlong(findBestViewpoint(s.volume, s.lut, o)), 0.02);
+    const Volume& v = s.volume.volume();
+    const double middle = v.origin[0] + v.extent()[0] / 2;
+    o.settings.clipping.planes.push_back(makePlane({-1, 0, 0}, -middle, "plane"));  // x <= middle
+    EXPECT_NEAR(acrossMinusAlong(findBestViewpoint(s.volume, s.lut, o)), 0.0, 0.01);
+    // Cutting away both spheres leaves nothing to rank; a box off the volume is refused.
+    ViewpointOptions empty = o;
+    empty.settings.clipping.planes.push_back(makePlane({1, 0, 0}, middle + 1, "plane"));
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, empty), InputError);
+    ViewpointOptions outside = o;
+    outside.settings.clipping.box = CropBox{{1000, 1001, 0, 1, 0, 1}};
+    EXPECT_THROW(findBestViewpoint(s.volume, s.lut, outside), InputError);
+}
+
 TEST(Viewpoint, TwoDimensionalTfsRankAlike) {
     Scene s;
     TransferFunction2D tf;

@@ -96,15 +96,21 @@ std::vector<float> featureWeights(const OpacityGrid& grid, const Volume& volume,
 ViewpointResult rank(const PreparedVolume& volume, const Lut& lut,
                      const std::vector<SelectedFeature>& features,
                      const ViewpointOptions& options) {
-    OpacityGrid grid = buildOpacityGrid(volume, lut, unitDistance(volume, options.settings),
-                                        options.gridSize, options.settings.threads);
+    validate(options.settings.clipping, volume.volume(), "viewpoint: clipping");
+    OpacityGrid grid =
+        buildOpacityGrid(volume, lut, unitDistance(volume, options.settings), options.gridSize,
+                         options.settings.threads, options.settings.clipping);
     const auto anyImportant = [&] {
         return std::any_of(grid.importance.begin(), grid.importance.end(),
                            [](float w) { return w > 0.0f; });
     };
     if (!anyImportant())
         throw InputError(volume.volume().source,
-                         "the transfer function leaves every voxel transparent: no view to rank");
+                         options.settings.clipping.active()
+                             ? "the transfer function leaves every voxel the clipping keeps "
+                               "transparent: no view to rank"
+                             : "the transfer function leaves every voxel transparent: no view to "
+                               "rank");
     if (!features.empty()) {
         std::vector<float> weight(grid.importance.size(), 0.0f);
         for (std::size_t f = 0; f < features.size(); ++f) {

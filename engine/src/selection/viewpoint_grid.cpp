@@ -29,7 +29,7 @@ float gradientMagnitude(const Volume& v, int i, int j, int k) {
 }  // namespace
 
 OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, double unit,
-                             int gridSize, int threads) {
+                             int gridSize, int threads, const Clipping& clipping) {
     const Volume& v = volume.volume();
     const LutDomain& dom = lut.domain;
     const int longest = *std::max_element(v.dims.begin(), v.dims.end());
@@ -45,6 +45,7 @@ OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, doubl
     g.extinction.assign(n, 0.0f);
     g.importance.assign(n, 0.0f);
     const bool twoD = dom.gradientBins > 1;
+    const bool clipped = clipping.active();
     // One coarse slab per work item: slabs write disjoint coarse voxels.
     parallelFor(g.dims[2], threads, [&](int ck) {
         std::vector<double> ext(std::size_t(g.dims[0]) * g.dims[1], 0.0);
@@ -52,12 +53,17 @@ OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, doubl
         for (int k = ck * block; k < std::min(v.dims[2], (ck + 1) * block); ++k)
             for (int j = 0; j < v.dims[1]; ++j)
                 for (int i = 0; i < v.dims[0]; ++i) {
+                    const std::size_t c = std::size_t(j / block) * g.dims[0] + i / block;
+                    count[c] += 1.0;
+                    // Clipped away: empty space, as the renderer sees it.
+                    if (clipped && !keeps(clipping, {v.origin[0] + i * v.spacing[0],
+                                                     v.origin[1] + j * v.spacing[1],
+                                                     v.origin[2] + k * v.spacing[2]}))
+                        continue;
                     const int vb = static_cast<int>(dom.valueToBin(v.at(i, j, k)) + 0.5f);
                     const int gb = twoD ? dom.gradientToBin(gradientMagnitude(v, i, j, k)) : 0;
                     const std::size_t cell = std::size_t(gb) * dom.valueBins + vb;
                     const float alpha = std::min(lut.rgba[cell][3], kMaxAlpha);
-                    const std::size_t c = std::size_t(j / block) * g.dims[0] + i / block;
-                    count[c] += 1.0;
                     if (alpha <= 0.0f) continue;
                     ext[c] += -std::log(1.0 - alpha) / unit;
                     imp[c] += alpha;

@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "tfs/render/clipping.h"
 #include "tfs/render/renderer.h"
 #include "tfs/tf/lut.h"
 
@@ -22,8 +23,9 @@ struct OpacityGrid {
 
 /// Classifies every voxel through the LUT and averages into blocks so that the longest axis has
 /// about `gridSize` voxels. `unit` is the distance the LUT's opacities are given for (mm).
+/// Voxels `clipping` cuts away count as transparent.
 OpacityGrid buildOpacityGrid(const PreparedVolume& volume, const Lut& lut, double unit,
-                             int gridSize, int threads);
+                             int gridSize, int threads, const Clipping& clipping);
 
 /// Transmittance from a camera looking along `direction` (unit) to each important coarse voxel's
 /// centre (1 for the others).

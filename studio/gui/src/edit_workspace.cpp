@@ -396,6 +396,7 @@ void EditWorkspace::bestViewpoint() {
     status_->setText(tr("searching the best viewpoint..."));
     findBestViewAsync(
         this, model_->volume(), *model_->targetTf(), std::move(features), model_->camera().zoom,
+        model_->clipping(),
         [this](const ViewScore& best) {
             // Patient-frame angles: the camera's own are VTK's about the renderer's Y axis.
             status_->setText(tr("best viewpoint: azimuth %1 (0 anterior, 90 left), elevation %2 "

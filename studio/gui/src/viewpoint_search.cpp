@@ -10,7 +10,7 @@ namespace tfs::gui {
 
 void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> volume,
                        TransferFunction tf, std::vector<SelectedFeature> features, double zoom,
-                       std::function<void(const ViewScore&)> onDone,
+                       Clipping clipping, std::function<void(const ViewScore&)> onDone,
                        std::function<void(const QString&)> onError) {
     QPointer<QObject> guard(context);
     (void)QtConcurrent::run(backgroundPool(), [=] {
@@ -20,6 +20,7 @@ void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> v
         try {
             ViewpointOptions options;
             options.zoom = zoom;
+            options.settings.clipping = clipping;
             const Lut lut = buildLut(tf, volume->lutDomain(options.settings, is2D(tf)));
             best = (features.empty() ? findBestViewpoint(*volume, lut, options)
                                      : findBestViewpoint(*volume, lut, features, options))

@@ -11,10 +11,10 @@
 namespace tfs::gui {
 
 /// Calls onDone (or onError with the one-line message) on `context`'s thread when the search
-/// ends; nothing is called once `context` is gone.
+/// ends; nothing is called once `context` is gone. What `clipping` cuts away is not looked at.
 void findBestViewAsync(QObject* context, std::shared_ptr<const PreparedVolume> volume,
                        TransferFunction tf, std::vector<SelectedFeature> features, double zoom,
-                       std::function<void(const ViewScore&)> onDone,
+                       Clipping clipping, std::function<void(const ViewScore&)> onDone,
                        std::function<void(const QString&)> onError);
 
 }  // namespace tfs::gui

@@ -24,7 +24,8 @@ struct ViewpointOptions {
     int gridSize = 48;    ///< voxels along the coarse grid's longest axis, 4..256
     double zoom = 1.0;    ///< copied into the returned cameras
     /// The LUT's domain (valueBins, gradientBins) and opacityUnitDistance, as for rendering; the
-    /// features' masks are evaluated at their own size with these settings otherwise.
+    /// features' masks are evaluated at their own size with these settings otherwise. What the
+    /// clipping cuts away neither counts nor hides anything, as in the views it leaves.
     RenderSettings settings;
 };
 
@@ -54,9 +55,9 @@ std::vector<Camera> sphereCandidates(int count, double zoom = 1.0);
 Camera cameraFromDirection(const std::array<double, 3>& towardCamera, double zoom = 1.0);
 
 /// Ranks the candidate views of the whole TF (candidates as sphereCandidates, turned upright
-/// for the volume's patient frame). Throws InputError on bad options or when the TF
-/// leaves the volume fully transparent, Error when the LUT's domain differs from the volume's for
-/// these settings.
+/// for the volume's patient frame). Throws InputError on bad options (clipping as validate()
+/// checks it) or when the TF leaves the (clipped) volume fully transparent, Error when the LUT's
+/// domain differs from the volume's for these settings.
 ViewpointResult findBestViewpoint(const PreparedVolume& volume, const Lut& lut,
                                   const ViewpointOptions& options = {});
 
