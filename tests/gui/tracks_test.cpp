@@ -1,6 +1,8 @@
 // The track rows of the timeline as a user meets them: keys placed at the playhead, dragged in
 // time (never onto or past a neighbour), copied, pasted and deleted, each one undo step, and the
 // keyed tracks saved in the project file and read back.
+#include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -10,6 +12,7 @@
 #include <QtTest>
 #include <numeric>
 
+#include "caption_dialog.h"
 #include "gui_test_support.h"
 #include "message_bar.h"
 #include "tfs/core/camera.h"
@@ -42,6 +45,7 @@ class TracksTest : public QObject {
     void turntableIsOneAction();
     void orbitToAViewReplacesTheKeysInItsWay();
     void theFisheyeWarpsTheAxisLikeTheRuler();
+    void captionsAreWrittenAndEditedInTheStudio();
     void cleanupTestCase();
 
   private:
@@ -346,6 +350,69 @@ void TracksTest::theFisheyeWarpsTheAxisLikeTheRuler() {
     timeline_->setFisheye(1, 0.0);
     QVERIFY(std::abs(view_->xOf(0.5) - (x0 + 0.5 / 1.1 * (x1 - x0))) < 1e-6);
     timeline_->setFrames({});
+}
+
+// Answers the caption dialog that `open` shows with `text` and `seconds` (an empty text:
+// cancels it); returns whether a dialog came up.
+bool answerCaptionDialog(const std::function<void()>& open, const QString& text, double seconds) {
+    bool shown = false;
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<CaptionDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        shown = true;
+        if (text.isEmpty()) return dialog->reject();
+        dialog->textEdit()->setText(text);
+        dialog->durationBox()->setValue(seconds);
+        dialog->accept();
+    });
+    open();
+    return shown;
+}
+
+void TracksTest::captionsAreWrittenAndEditedInTheStudio() {
+    TimelinePanel* panel = window_->timelinePanel();
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    // The button with no caption selected: a new caption at the playhead.
+    view_->setPlayhead(0.3);
+    view_->select(-1, -1);
+    QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "  Skin  ", 1.5));
+    QCOMPARE(undo->index(), steps + 1);
+    QCOMPARE(int(timeline_->tracks().captions.size()), 1);
+    QCOMPARE(timeline_->tracks().captions[0].time, 0.3);
+    QCOMPARE(timeline_->tracks().captions[0].duration, 1.5);
+    QCOMPARE(QString::fromStdString(timeline_->tracks().captions[0].text), QString("Skin"));
+    // A double-click on its key opens it for editing: new text and duration, same time.
+    QTest::mouseClick(view_, Qt::LeftButton, {},
+                      view_->keyPoint(TrackView::CaptionRow, 0).toPoint());
+    QVERIFY(answerCaptionDialog(
+        [&] {
+            QTest::mouseDClick(view_, Qt::LeftButton, {},
+                               view_->keyPoint(TrackView::CaptionRow, 0).toPoint());
+        },
+        "Skull", 3.0));
+    QCOMPARE(undo->index(), steps + 2);
+    QCOMPARE(int(timeline_->tracks().captions.size()), 1);
+    QCOMPARE(timeline_->tracks().captions[0].time, 0.3);
+    QCOMPARE(timeline_->tracks().captions[0].duration, 3.0);
+    QCOMPARE(QString::fromStdString(timeline_->tracks().captions[0].text), QString("Skull"));
+    // Cancelling changes nothing; a blank caption is refused with a message.
+    QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "", 0.0));
+    QCOMPARE(undo->index(), steps + 2);
+    panel->addCaption("   ", 2.0);
+    QVERIFY2(window_->messageBar()->text().contains("blank"),
+             qPrintable(window_->messageBar()->text()));
+    panel->editCaption(0, "Bone", 0.0);
+    QVERIFY2(window_->messageBar()->text().contains("more than 0 s"),
+             qPrintable(window_->messageBar()->text()));
+    QCOMPARE(undo->index(), steps + 2);
+    // Each was one undo step.
+    undo->undo();
+    QCOMPARE(QString::fromStdString(timeline_->tracks().captions[0].text), QString("Skin"));
+    undo->undo();
+    QVERIFY(timeline_->tracks().captions.empty());
+    undo->redo();
+    QCOMPARE(int(timeline_->tracks().captions.size()), 1);
 }
 
 void TracksTest::cleanupTestCase() { window_.reset(); }

@@ -31,6 +31,7 @@
 #include "tfs/selection/masks.h"
 #include "timeline_model.h"
 #include "timeline_panel.h"
+#include "track_view.h"
 #include "tween_runner.h"
 #include "vote_table.h"
 
@@ -169,6 +170,11 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
     panel->keyframeStrip()->item(2)->setSelected(true);
     if (QDoubleSpinBox* vote = panel->voteTable()->spinBox(1)) vote->setValue(0.4);
     timeline->setHold(2, 0.5);
+    // Two captions on their track row, the way the Caption... button keys them.
+    panel->trackView()->setPlayhead(0.0);
+    panel->addCaption(QObject::tr("Skin"), 1.5);
+    panel->trackView()->setPlayhead(timeline->keyTimes().back() * 0.55);
+    panel->addCaption(QObject::tr("The skull beneath"), 2.0);
     window.timelinePanel()->scrubber()->setValue(int(timeline->frames().size()) / 3);
     if (!save(window, dir, "timeline.png")) return false;
 

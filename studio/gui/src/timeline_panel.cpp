@@ -24,6 +24,7 @@
 
 #include "async_renderer.h"
 #include "camera_moves.h"
+#include "caption_dialog.h"
 #include "duration_ruler.h"
 #include "segment_table.h"
 #include "studio_model.h"
@@ -84,6 +85,7 @@ TimelinePanel::TimelinePanel(StudioModel* studio, TimelineModel* timeline, QWidg
       tracks_(new TrackView(timeline, studio->undoStack(), this)),
       keyCamera_(new QPushButton(tr("Key camera"), this)),
       keyClipping_(new QPushButton(tr("Key clipping"), this)),
+      keyCaption_(new QPushButton(tr("Caption..."), this)),
       cameraMove_(new QToolButton(this)),
       frameSize_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
@@ -162,6 +164,7 @@ void TimelinePanel::buildLayout() {
     auto* trackButtons = new QVBoxLayout;
     trackButtons->addWidget(keyCamera_);
     trackButtons->addWidget(keyClipping_);
+    trackButtons->addWidget(keyCaption_);
     trackButtons->addWidget(cameraMove_);
     trackButtons->addStretch(1);
     auto* trackRow = new QHBoxLayout;
@@ -333,6 +336,14 @@ void TimelinePanel::connectTracks() {
         tr("Key the studio's clipping (Edit tab, Clipping...) on the clipping track at the "
            "playhead"));
     connect(keyClipping_, &QPushButton::clicked, this, &TimelinePanel::keyClipping);
+    keyCaption_->setToolTip(
+        tr("Add a caption at the playhead, or edit the selected caption key (double-clicking a "
+           "caption key edits it too); export with captions shows them"));
+    connect(keyCaption_, &QPushButton::clicked, this, &TimelinePanel::openCaptionDialog);
+    connect(tracks_, &TrackView::captionActivated, this, [this](int index) {
+        tracks_->select(TrackView::CaptionRow, index);
+        openCaptionDialog();
+    });
     cameraMove_->setText(tr("Camera move"));
     cameraMove_->setToolTip(
         tr("A turntable or an orbit to a standard view, from the playhead to "
@@ -390,6 +401,55 @@ void TimelinePanel::keyClipping() {
     timeline::ClippingKey key;
     key.clipping = studio_->clipping();
     addTrackKey(key, tr("Key clipping"));
+}
+
+namespace {
+
+// Why a caption cannot be keyed as given; empty when it can.
+QString captionProblem(const QString& text, double duration) {
+    if (text.trimmed().isEmpty()) return QObject::tr("the text is blank");
+    if (!(duration > 0.0) || !std::isfinite(duration))
+        return QObject::tr("it must be shown for more than 0 s");
+    return {};
+}
+
+}  // namespace
+
+void TimelinePanel::addCaption(const QString& text, double duration) {
+    if (const QString why = captionProblem(text, duration); !why.isEmpty())
+        return emit studio_->error(tr("Caption: %1").arg(why));
+    timeline::CaptionKey key;
+    key.text = text.trimmed().toStdString();
+    key.duration = duration;
+    addTrackKey(key, tr("Caption \"%1\"").arg(text.trimmed()));
+}
+
+void TimelinePanel::editCaption(int index, const QString& text, double duration) {
+    timeline::Tracks after = timeline_->tracks();
+    if (index < 0 || index >= int(after.captions.size())) return;
+    if (const QString why = captionProblem(text, duration); !why.isEmpty())
+        return emit studio_->error(tr("Caption: %1").arg(why));
+    timeline::CaptionKey& key = after.captions[index];
+    key.text = text.trimmed().toStdString();
+    key.duration = duration;
+    pushTracks(after, tr("Edit caption at %1 s").arg(key.time, 0, 'f', 2));
+}
+
+void TimelinePanel::openCaptionDialog() {
+    const bool editing = tracks_->selectedRow() == TrackView::CaptionRow &&
+                         tracks_->selectedIndex() < int(timeline_->tracks().captions.size());
+    const int index = editing ? tracks_->selectedIndex() : -1;
+    timeline::CaptionKey key;
+    if (editing) key = timeline_->tracks().captions[index];
+    const double at = editing ? key.time : tracks_->playhead();
+    CaptionDialog dialog(editing ? tr("Caption at %1 s").arg(at, 0, 'f', 2)
+                                 : tr("New caption at %1 s").arg(at, 0, 'f', 2),
+                         key, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    if (editing)
+        editCaption(index, dialog.text(), dialog.duration());
+    else
+        addCaption(dialog.text(), dialog.duration());
 }
 
 void TimelinePanel::addTurntable() {

@@ -53,6 +53,7 @@ class TimelinePanel : public QWidget {
     [[nodiscard]] TrackView* trackView() const { return tracks_; }
     [[nodiscard]] QPushButton* keyCameraButton() const { return keyCamera_; }
     [[nodiscard]] QPushButton* keyClippingButton() const { return keyClipping_; }
+    [[nodiscard]] QPushButton* captionButton() const { return keyCaption_; }
     /// Ready-made camera moves (camera_moves.h): a menu of a turntable and orbits to views.
     [[nodiscard]] QToolButton* cameraMoveButton() const { return cameraMove_; }
     [[nodiscard]] ViewportWidget* preview() const { return preview_; }
@@ -70,6 +71,15 @@ class TimelinePanel : public QWidget {
     void keyCamera();
     /// The same for the studio's clipping on the clipping track (its keys share one shape).
     void keyClipping();
+    /// A caption of `text` (trimmed) shown for `duration` seconds at the playhead, replacing one
+    /// there; one undo step. error() for a blank text or a duration that is not positive.
+    void addCaption(const QString& text, double duration);
+    /// Caption key `index` gets `text` and `duration` (its time stays); one undo step, checked
+    /// as addCaption.
+    void editCaption(int index, const QString& text, double duration);
+    /// The caption dialog: for the selected caption key when there is one, else for a new
+    /// caption at the playhead.
+    void openCaptionDialog();
     /// A 360-degree turntable about the volume's superior axis from the view's camera, from the
     /// playhead to the end: one undo step (the camera keys in between give way).
     void addTurntable();
@@ -122,6 +132,7 @@ class TimelinePanel : public QWidget {
     TrackView* tracks_;
     QPushButton* keyCamera_;
     QPushButton* keyClipping_;
+    QPushButton* keyCaption_;
     QToolButton* cameraMove_;
     QSpinBox* frameSize_;
     QDoubleSpinBox* fps_;

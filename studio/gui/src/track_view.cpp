@@ -193,6 +193,7 @@ void TrackView::paintEvent(QPaintEvent*) {
         p.drawLine(QPointF(kLabelWidth, r.center().y()), QPointF(width() - kRight, r.center().y()));
         p.setPen(QColor(200, 200, 210));
         p.drawText(QRectF(4, r.top(), kLabelWidth - 8, r.height()), Qt::AlignVCenter, names[row]);
+        if (row == CaptionRow) paintCaptions(p, r, colours[row]);
         for (int i = 0; i < count(row); ++i) {
             const QPointF c = keyPoint(row, i);
             const bool selected = row == selRow_ && i == selIndex_;
@@ -248,6 +249,33 @@ void TrackView::mouseReleaseEvent(QMouseEvent* event) {
     undo_->push(new SetTracksCommand(
         timeline_, dragStart_, timeline_->tracks(),
         tr("Move %1 key to %2 s").arg(trackName(selRow_)).arg(after, 0, 'f', 2)));
+}
+
+void TrackView::paintCaptions(QPainter& p, const QRectF& row, const QColor& colour) const {
+    // Each caption as the span it shows for, with its text from its key up to the next one.
+    const auto& captions = timeline_->tracks().captions;
+    const QFontMetricsF metrics(font());
+    const double right = width() - kRight;
+    for (std::size_t i = 0; i < captions.size(); ++i) {
+        const double x0 = xOf(captions[i].time);
+        const double x1 = std::min(right, xOf(captions[i].time + captions[i].duration));
+        QColor fill = colour;
+        fill.setAlpha(90);
+        p.fillRect(QRectF(x0, row.center().y() - 3, std::max(0.0, x1 - x0), 6), fill);
+        const double end = i + 1 < captions.size() ? xOf(captions[i + 1].time) - 8 : right;
+        const double room = end - (x0 + 9);
+        if (room < 12) continue;
+        p.setPen(QColor(230, 230, 235));
+        p.drawText(
+            QRectF(x0 + 9, row.top(), room, row.height()), Qt::AlignVCenter | Qt::AlignLeft,
+            metrics.elidedText(QString::fromStdString(captions[i].text), Qt::ElideRight, room));
+    }
+}
+
+void TrackView::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return;
+    const auto [row, index] = keyNear(event->position());
+    if (row == CaptionRow) emit captionActivated(index);
 }
 
 void TrackView::keyPressEvent(QKeyEvent* event) {

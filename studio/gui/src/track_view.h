@@ -3,7 +3,8 @@
 // clipping and captions, a marker per key and the playhead. A click selects a key (a TF key
 // selects its keyframe) or, off the keys, moves the playhead; dragging a camera, clipping or
 // caption key moves it in time (never past its neighbours or outside [0, end]); Delete removes
-// the selected key, Ctrl+C / Ctrl+V copy it to the playhead. Each change is one undo step.
+// the selected key, Ctrl+C / Ctrl+V copy it to the playhead, a double-click on a caption key
+// asks to edit its text. Each change is one undo step.
 // TF keys do not move here: their times follow from the segments' frames and the holds.
 #include <QWidget>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "track_edit.h"
 
+class QPainter;
 class QUndoStack;
 
 namespace tfs::gui {
@@ -48,6 +50,8 @@ class TrackView : public QWidget {
   signals:
     void playheadMoved(double seconds);
     void keyframeSelected(int keyframe);
+    /// Caption key `index` was double-clicked (the panel opens its dialog).
+    void captionActivated(int index);
     void error(const QString& message);
 
   protected:
@@ -55,6 +59,7 @@ class TrackView : public QWidget {
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
 
   private:
@@ -71,6 +76,7 @@ class TrackView : public QWidget {
     /// Animation time (the keys') to video time and back, linear within each frame.
     [[nodiscard]] double shown(double seconds) const;
     [[nodiscard]] double unshown(double videoSeconds) const;
+    void paintCaptions(QPainter& p, const QRectF& row, const QColor& colour) const;
 
     TimelineModel* timeline_;
     QUndoStack* undo_;
