@@ -40,6 +40,7 @@ class TracksTest : public QObject {
     void copyPastePutsAKeyAtThePlayhead();
     void deleteIsOneUndoStep();
     void clickingATfKeySelectsItsKeyframe();
+    void draggingATfKeyMovesItByWholeFrames();
     void keyedTracksAreSavedAndReloaded();
     void scrubbingShowsTheTracksAtFullResolution();
     void turntableIsOneAction();
@@ -213,6 +214,48 @@ void TracksTest::clickingATfKeySelectsItsKeyframe() {
     QCOMPARE(second.x(), view_->xOf(1.0));  // keyframe 2 at 10 frames / 10 fps
     QTest::mouseClick(view_, Qt::LeftButton, {}, second.toPoint());
     QCOMPARE(strip->currentRow(), 1);
+}
+
+// Three keyframes, 10 frames a segment at 10 fps: keys at 0, 1 and 2 s. Dragging the middle one
+// to 1.4 s gives the first segment 14 frames and the second 6, so the last key stays at 2 s;
+// dragging the last one moves the end; the first one stays at 0; each drag is one undo step.
+void TracksTest::draggingATfKeyMovesItByWholeFrames() {
+    timeline_->addKeyframe(loadTransferFunction(samplePath("tf/ct-skin.json").toStdString()),
+                           "third");
+    timeline_->setSegment(1, {timeline::TweenMethod::Linear, 10});
+    QCOMPARE(timeline_->keyTimes(), (std::vector<double>{0.0, 1.0, 2.0}));
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    const double pixel = view_->timeAt(1) - view_->timeAt(0);
+    drag(view_->keyPoint(TrackView::TfRow, 1), 1.4);
+    QCOMPARE(undo->index(), steps + 1);
+    const auto frames = [&] {
+        return std::vector<int>{timeline_->segments()[0].frames, timeline_->segments()[1].frames};
+    };
+    // The frame nearest the mouse: 1.4 s within a pixel's rounding.
+    const int first = frames()[0];
+    QVERIFY2(std::abs(first - 14) <= int(std::ceil(pixel * 10)),
+             qPrintable(QString::number(first)));
+    QCOMPARE(frames()[0] + frames()[1], 20);
+    QCOMPARE(timeline_->keyTimes().back(), 2.0);
+    QCOMPARE(timeline_->segments()[0].method, timeline::TweenMethod::Linear);  // only frames
+    // Not past its neighbours: each segment keeps at least one frame.
+    drag(view_->keyPoint(TrackView::TfRow, 1), 2.5);
+    QCOMPARE(frames(), (std::vector<int>{19, 1}));
+    drag(view_->keyPoint(TrackView::TfRow, 1), -1.0);
+    QCOMPARE(frames(), (std::vector<int>{1, 19}));
+    // The last key moves the end.
+    drag(view_->keyPoint(TrackView::TfRow, 2), 3.0);
+    QCOMPARE(timeline_->segments()[1].frames, 29);
+    QCOMPARE(timeline_->keyTimes().back(), 3.0);
+    QCOMPARE(undo->index(), steps + 4);
+    // The first key stays at 0 and makes no step.
+    drag(view_->keyPoint(TrackView::TfRow, 0), 0.5);
+    QCOMPARE(timeline_->keyTimes().front(), 0.0);
+    QCOMPARE(undo->index(), steps + 4);
+    for (int i = 0; i < 4; ++i) undo->undo();
+    QCOMPARE(frames(), (std::vector<int>{10, 10}));
+    QCOMPARE(timeline_->keyTimes(), (std::vector<double>{0.0, 1.0, 2.0}));
 }
 
 void TracksTest::keyedTracksAreSavedAndReloaded() {

@@ -80,6 +80,25 @@ void TimelineModel::setSegment(int index, const timeline::Segment& segment) {
     emit segmentsChanged();
 }
 
+void TimelineModel::setSegments(const std::vector<timeline::Segment>& segments) {
+    if (segments.size() != segments_.size()) return;
+    bool same = true;
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        same = same && segments[i].method == segments_[i].method &&
+               segments[i].frames == segments_[i].frames &&
+               segments[i].easing == segments_[i].easing;
+    if (same) return;
+    segments_ = segments;
+    bump();
+    emit segmentsChanged();
+}
+
+std::vector<double> TimelineModel::segmentStarts() const {
+    std::vector<double> starts = keyTimes();
+    for (std::size_t k = 0; k < starts.size() && k < keys_.size(); ++k) starts[k] += keys_[k].hold;
+    return starts;
+}
+
 void TimelineModel::setHold(int index, double seconds) {
     if (index < 0 || index >= int(keys_.size())) return;
     keys_[index].hold = std::max(0.0, seconds);

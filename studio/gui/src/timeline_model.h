@@ -39,6 +39,10 @@ class TimelineModel : public QObject {
     RemovedKeyframe removeKeyframe(int index);
     void restoreKeyframe(const RemovedKeyframe& removed);
     void setSegment(int index, const timeline::Segment& segment);
+    /// All segments at once (one change); ignored unless there are as many as now.
+    void setSegments(const std::vector<timeline::Segment>& segments);
+    /// When each segment starts: its keyframe's time plus the keyframe's hold.
+    [[nodiscard]] std::vector<double> segmentStarts() const;
     /// Seconds keyframe `index` stays on screen beyond its frame (>= 0).
     void setHold(int index, double seconds);
     void setThumbnail(int index, const QImage& image);

@@ -112,4 +112,24 @@ int insertKey(timeline::Tracks& tracks, AnyTrackKey key, double t, double end, b
         key);
 }
 
+std::vector<timeline::Segment> moveTfKey(std::vector<timeline::Segment> segments,
+                                         const std::vector<double>& starts, double fps, int index,
+                                         double t) {
+    if (index < 1 || index > int(segments.size()) || index > int(starts.size()) || !(fps > 0))
+        return segments;
+    timeline::Segment& before = segments[index - 1];
+    const bool last = index == int(segments.size());
+    // The frames the two segments share, each keeping 1 to kMaxSegmentFrames; a last key's
+    // segment alone may grow to that limit.
+    constexpr int kMax = timeline::kMaxSegmentFrames;
+    const int shared = last ? 0 : before.frames + segments[index].frames;
+    const int lo = last ? 1 : std::max(1, shared - kMax),
+              hi = last ? kMax : std::min(kMax, shared - 1);
+    const double wanted = std::round((t - starts[index - 1]) * fps);
+    const int frames = int(std::clamp(wanted, double(lo), double(std::max(lo, hi))));
+    if (!last) segments[index].frames = shared - frames;
+    before.frames = frames;
+    return segments;
+}
+
 }  // namespace tfs::gui

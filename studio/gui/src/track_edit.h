@@ -1,11 +1,14 @@
 #pragma once
-// Edits of the camera, clipping and caption tracks as plain functions on timeline::Tracks: the
-// track view and the key buttons change a copy and hand it to the timeline as one undo step.
+// Edits of the camera, clipping and caption tracks as plain functions on timeline::Tracks (and
+// of the segments, for a TF key moved in time): the track view and the key buttons change a
+// copy and hand it to the timeline as one undo step.
 // Every function keeps a track's keys strictly ordered in time (timeline::validate refuses two
 // keys at one time).
 #include <string>
 #include <variant>
+#include <vector>
 
+#include "tfs/timeline/project.h"
 #include "tfs/timeline/tracks.h"
 
 namespace tfs::gui {
@@ -37,5 +40,14 @@ void removeKey(timeline::Tracks& tracks, TrackKind kind, int index);
 /// differs from the track's (the track could not interpolate it).
 int insertKey(timeline::Tracks& tracks, AnyTrackKey key, double t, double end, bool replace,
               std::string& why);
+
+/// The segments after TF key `index` (1 .. segments) is moved to time t (seconds). The segment
+/// before the key takes the whole frames that end nearest t (at least 1); the segment after it,
+/// if any, gives them up so that the next key stays where it is (keeping at least 1), so the
+/// key stops short of its neighbours; a last key moves the end. `starts[k]`: when segment k
+/// starts (its key's time plus its hold). Other segments and every method and easing stay.
+[[nodiscard]] std::vector<timeline::Segment> moveTfKey(std::vector<timeline::Segment> segments,
+                                                       const std::vector<double>& starts,
+                                                       double fps, int index, double t);
 
 }  // namespace tfs::gui

@@ -45,12 +45,13 @@ TrackView::TrackView(TimelineModel* timeline, QUndoStack* undo, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setToolTip(
-        tr("Tracks on the animation's time axis. Click a key to select it, drag a camera, "
-           "clipping or caption key to move it; Delete removes it, Ctrl+C / Ctrl+V copy it to "
-           "the playhead. Click elsewhere to move the playhead."));
+        tr("Tracks on the animation's time axis. Click a key to select it, drag it to move it "
+           "(a TF key moves to whole frames, the next key staying); Delete removes a camera, "
+           "clipping or caption key, Ctrl+C / Ctrl+V copy it to the playhead; double-click a "
+           "caption to edit it. Click elsewhere to move the playhead."));
     auto refresh = [this] {
         if (selRow_ >= 0 && selIndex_ >= count(selRow_)) selRow_ = selIndex_ = -1;
-        updateWarp();
+        if (!tfDrag()) updateWarp();
         update();
     };
     connect(timeline_, &TimelineModel::framesChanged, this, refresh);
@@ -76,7 +77,11 @@ void TrackView::select(int row, int index) {
 }
 
 // An empty timeline still shows a readable second.
-double TrackView::span() const { return timeline_->end() > 1e-6 ? timeline_->end() : 1.0; }
+double TrackView::span() const {
+    // A TF key's drag changes the end; the axis holds still under the mouse until the release.
+    if (tfDrag()) return dragSpan_;
+    return timeline_->end() > 1e-6 ? timeline_->end() : 1.0;
+}
 
 double TrackView::xOf(double seconds) const {
     const double w = std::max(1.0, width() - kLabelWidth - kRight);
@@ -220,11 +225,15 @@ void TrackView::mousePressEvent(QMouseEvent* event) {
         return;
     }
     select(row, index);
-    if (row != TfRow) {
+    // The first TF key stays at 0.
+    if (row != TfRow || index > 0) {
+        dragSpan_ = span();  // before dragging_: span() holds it from then on
         dragging_ = true;
         pressX_ = event->position().x();
         travelled_ = false;
         dragStart_ = timeline_->tracks();
+        dragSegments_ = timeline_->segments();
+        dragStarts_ = timeline_->segmentStarts();
     }
 }
 
@@ -234,6 +243,11 @@ void TrackView::mouseMoveEvent(QMouseEvent* event) {
     travelled_ = travelled_ ||
                  std::abs(event->position().x() - pressX_) >= QApplication::startDragDistance();
     if (!travelled_) return;
+    if (selRow_ == TfRow) {
+        timeline_->setSegments(moveTfKey(dragSegments_, dragStarts_, timeline_->fps(), selIndex_,
+                                         timeAt(event->position().x())));
+        return;
+    }
     timeline::Tracks tracks = dragStart_;
     moveKey(tracks, kindOfRow(selRow_), selIndex_, timeAt(event->position().x()), timeline_->end());
     timeline_->setTracks(tracks);
@@ -243,6 +257,20 @@ void TrackView::mouseReleaseEvent(QMouseEvent* event) {
     if (!dragging_) return;
     mouseMoveEvent(event);
     dragging_ = false;
+    if (selRow_ == TfRow) {
+        updateWarp();
+        update();
+        const std::vector<timeline::Segment> after = timeline_->segments();
+        if (after.size() != dragSegments_.size() ||
+            std::equal(after.begin(), after.end(), dragSegments_.begin(),
+                       [](const auto& a, const auto& b) { return a.frames == b.frames; }))
+            return;
+        undo_->push(new SetSegmentsCommand(timeline_, dragSegments_, after,
+                                           tr("Move TF key %1 to %2 s")
+                                               .arg(selIndex_ + 1)
+                                               .arg(time(selRow_, selIndex_), 0, 'f', 2)));
+        return;
+    }
     const double before = keyTime(dragStart_, kindOfRow(selRow_), selIndex_);
     const double after = time(selRow_, selIndex_);
     if (after == before) return;

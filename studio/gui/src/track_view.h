@@ -4,8 +4,9 @@
 // selects its keyframe) or, off the keys, moves the playhead; dragging a camera, clipping or
 // caption key moves it in time (never past its neighbours or outside [0, end]); Delete removes
 // the selected key, Ctrl+C / Ctrl+V copy it to the playhead, a double-click on a caption key
-// asks to edit its text. Each change is one undo step.
-// TF keys do not move here: their times follow from the segments' frames and the holds.
+// asks to edit its text. Each change is one undo step. Dragging a TF key (but the first) moves
+// it to the frame nearest the mouse: the segment before it takes frames from the one after, so
+// the next key stays (moveTfKey).
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -86,6 +87,10 @@ class TrackView : public QWidget {
     bool travelled_ = false;  ///< the drag went beyond the start distance: a move, not a click
     double pressX_ = 0;
     timeline::Tracks dragStart_;
+    std::vector<timeline::Segment> dragSegments_;  ///< a TF key's drag: the segments before it
+    std::vector<double> dragStarts_;               ///< and when they started
+    double dragSpan_ = 1;                          ///< and the axis's span
+    [[nodiscard]] bool tfDrag() const { return dragging_ && selRow_ == TfRow; }
     std::optional<AnyTrackKey> clipboard_;
     std::vector<double> storyEdges_, shownEdges_;  ///< frame starts and the end; empty: no warp
 };

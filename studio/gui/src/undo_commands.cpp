@@ -58,6 +58,17 @@ SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks bef
 void SetTracksCommand::undo() { timeline_->setTracks(before_); }
 void SetTracksCommand::redo() { timeline_->setTracks(after_); }
 
+SetSegmentsCommand::SetSegmentsCommand(TimelineModel* timeline,
+                                       std::vector<timeline::Segment> before,
+                                       std::vector<timeline::Segment> after, const QString& text)
+    : QUndoCommand(text),
+      timeline_(timeline),
+      before_(std::move(before)),
+      after_(std::move(after)) {}
+
+void SetSegmentsCommand::undo() { timeline_->setSegments(before_); }
+void SetSegmentsCommand::redo() { timeline_->setSegments(after_); }
+
 SetClippingCommand::SetClippingCommand(StudioModel* model, Clipping before, Clipping after,
                                        const QString& text)
     : QUndoCommand(text),

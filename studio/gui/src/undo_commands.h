@@ -82,6 +82,20 @@ class SetTracksCommand : public QUndoCommand {
     timeline::Tracks before_, after_;
 };
 
+/// The segments' frames changed by moving a TF key on the track rows. Undo and redo leave a
+/// timeline with another number of segments (a keyframe added or removed since) alone.
+class SetSegmentsCommand : public QUndoCommand {
+  public:
+    SetSegmentsCommand(TimelineModel* timeline, std::vector<timeline::Segment> before,
+                       std::vector<timeline::Segment> after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    std::vector<timeline::Segment> before_, after_;
+};
+
 /// A change of the studio's clipping: a field of the clipping panel or a whole handle drag.
 /// Its clippings are in the millimetres of the volume open when it was made: once another
 /// volume is open, undoing or redoing it changes nothing and drops it from the stack (applying
