@@ -256,6 +256,22 @@ void TracksTest::draggingATfKeyMovesItByWholeFrames() {
     for (int i = 0; i < 4; ++i) undo->undo();
     QCOMPARE(frames(), (std::vector<int>{10, 10}));
     QCOMPARE(timeline_->keyTimes(), (std::vector<double>{0.0, 1.0, 2.0}));
+    // Undo gives back the frames only: a method chosen in the segment table since stays.
+    undo->redo();
+    timeline_->setSegment(0, {timeline::TweenMethod::OptimalTransport, frames()[0]});
+    undo->undo();
+    QCOMPARE(frames(), (std::vector<int>{10, 10}));
+    QCOMPARE(timeline_->segments()[0].method, timeline::TweenMethod::OptimalTransport);
+    // Once the keyframes change, the step's frames are other segments': undo leaves them and
+    // drops the step.
+    undo->redo();
+    const std::vector<int> moved = frames();
+    timeline_->addKeyframe(loadTransferFunction(samplePath("tf/ct-bone.json").toStdString()),
+                           "fourth");
+    const int count = undo->count();
+    undo->undo();
+    QCOMPARE(frames(), moved);
+    QCOMPARE(undo->count(), count - 1);
 }
 
 void TracksTest::keyedTracksAreSavedAndReloaded() {
@@ -395,20 +411,29 @@ void TracksTest::theFisheyeWarpsTheAxisLikeTheRuler() {
     timeline_->setFrames({});
 }
 
-// Answers the caption dialog that `open` shows with `text` and `seconds` (an empty text:
-// cancels it); returns whether a dialog came up.
-bool answerCaptionDialog(const std::function<void()>& open, const QString& text, double seconds) {
+// Answers the caption dialog that `open` asks for with `text` and `seconds` (an empty text:
+// cancels it), running `during` while it is open; returns whether one came up. The poll is
+// this call's own, so nothing of it outlives a failure.
+bool answerCaptionDialog(const std::function<void()>& open, const QString& text, double seconds,
+                         const std::function<void()>& during = {}) {
     bool shown = false;
-    QTimer::singleShot(0, [&] {
+    QTimer poll;
+    poll.setInterval(5);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
         auto* dialog = qobject_cast<CaptionDialog*>(QApplication::activeModalWidget());
         if (!dialog) return;
+        poll.stop();
         shown = true;
+        if (during) during();
         if (text.isEmpty()) return dialog->reject();
         dialog->textEdit()->setText(text);
         dialog->durationBox()->setValue(seconds);
         dialog->accept();
     });
+    poll.start();
     open();
+    // A queued request (the double-click's) opens its dialog once the event loop runs.
+    waitUntil([&] { return shown; }, 3000);
     return shown;
 }
 
@@ -419,7 +444,9 @@ void TracksTest::captionsAreWrittenAndEditedInTheStudio() {
     // The button with no caption selected: a new caption at the playhead.
     view_->setPlayhead(0.3);
     view_->select(-1, -1);
-    QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "  Skin  ", 1.5));
+    // Playback moving the playhead while the dialog is open does not move the caption.
+    QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "  Skin  ", 1.5,
+                                [&] { view_->setPlayhead(0.9); }));
     QCOMPARE(undo->index(), steps + 1);
     QCOMPARE(int(timeline_->tracks().captions.size()), 1);
     QCOMPARE(timeline_->tracks().captions[0].time, 0.3);
@@ -442,13 +469,23 @@ void TracksTest::captionsAreWrittenAndEditedInTheStudio() {
     // Cancelling changes nothing; a blank caption is refused with a message.
     QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "", 0.0));
     QCOMPARE(undo->index(), steps + 2);
-    panel->addCaption("   ", 2.0);
+    panel->addCaption("   ", 2.0, 0.5);
     QVERIFY2(window_->messageBar()->text().contains("blank"),
              qPrintable(window_->messageBar()->text()));
     panel->editCaption(0, "Bone", 0.0);
     QVERIFY2(window_->messageBar()->text().contains("more than 0 s"),
              qPrintable(window_->messageBar()->text()));
     QCOMPARE(undo->index(), steps + 2);
+    // A click off the keys drops the selection: the button adds a caption again.
+    QTest::mouseClick(
+        view_, Qt::LeftButton, {},
+        QPoint(int(view_->xOf(0.7)), int(view_->keyPoint(TrackView::CaptionRow, 0).y())));
+    QCOMPARE(view_->selectedRow(), -1);
+    QVERIFY(answerCaptionDialog([&] { panel->captionButton()->click(); }, "Bone", 2.0));
+    QCOMPARE(int(timeline_->tracks().captions.size()), 2);
+    QCOMPARE(QString::fromStdString(timeline_->tracks().captions[1].text), QString("Bone"));
+    QVERIFY(std::abs(timeline_->tracks().captions[1].time - 0.7) < 0.05);
+    undo->undo();
     // Each was one undo step.
     undo->undo();
     QCOMPARE(QString::fromStdString(timeline_->tracks().captions[0].text), QString("Skin"));

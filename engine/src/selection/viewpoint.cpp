@@ -107,8 +107,8 @@ ViewpointResult rank(const PreparedVolume& volume, const Lut& lut,
     if (!anyImportant())
         throw InputError(volume.volume().source,
                          options.settings.clipping.active()
-                             ? "the transfer function leaves every voxel the clipping keeps "
-                               "transparent: no view to rank"
+                             ? "nothing the clipping keeps is visible under this transfer "
+                               "function: no view to rank"
                              : "the transfer function leaves every voxel transparent: no view to "
                                "rank");
     if (!features.empty()) {

@@ -16,9 +16,9 @@ CaptionDialog::CaptionDialog(const QString& title, const timeline::CaptionKey& k
     setWindowTitle(title);
     text_->setPlaceholderText(tr("e.g. Skull"));
     text_->setMinimumWidth(280);
-    // The caption fades in and out over 0.25 s each: shorter than half a second it never
-    // shows fully.
-    duration_->setRange(0.5, 600.0);
+    // Any positive duration, as the project file takes it (a caption shorter than its two
+    // 0.25 s fades never shows fully, but opening one must not change it).
+    duration_->setRange(0.01, 600.0);
     duration_->setSingleStep(0.5);
     duration_->setDecimals(2);
     duration_->setSuffix(tr(" s"));
@@ -27,11 +27,11 @@ CaptionDialog::CaptionDialog(const QString& title, const timeline::CaptionKey& k
     form->addRow(tr("Text"), text_);
     form->addRow(tr("Shown for"), duration_);
     form->addRow(buttons_);
-    const auto update = [this] {
+    const auto enableOk = [this] {
         buttons_->button(QDialogButtonBox::Ok)->setEnabled(!text().isEmpty());
     };
-    connect(text_, &QLineEdit::textChanged, this, update);
-    update();
+    connect(text_, &QLineEdit::textChanged, this, enableOk);
+    enableOk();
     connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
 }

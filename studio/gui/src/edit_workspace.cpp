@@ -406,7 +406,10 @@ void EditWorkspace::bestViewpoint() {
                                  .arg(best.score, 0, 'f', 3));
             moveCamera(best.camera, tr("Best viewpoint"));
         },
-        [this](const QString& message) { emit model_->error(message); });
+        [this](const QString& message) {
+            status_->setText(tr("no best viewpoint (see the message)"));
+            emit model_->error(message);
+        });
 }
 
 void EditWorkspace::setRunning(bool running) {

@@ -40,7 +40,7 @@ ExportDialog::ExportDialog(StudioModel* studio, TimelineModel* timeline, QWidget
       height_(new QSpinBox(this)),
       fps_(new QDoubleSpinBox(this)),
       crf_(new QSpinBox(this)),
-      captions_(new QCheckBox(tr("Keyframe captions"), this)),
+      captions_(new QCheckBox(tr("Captions"), this)),
       bar_(new QCheckBox(tr("Progress bar"), this)),
       letters_(new QCheckBox(tr("Orientation letters (A/P/L/R/S/I)"), this)),
       scaleBar_(new QCheckBox(tr("Scale bar in mm (orthographic views)"), this)),

@@ -171,10 +171,8 @@ bool tour(MainWindow& window, const QDir& dir, const QString& volume, const QStr
     if (QDoubleSpinBox* vote = panel->voteTable()->spinBox(1)) vote->setValue(0.4);
     timeline->setHold(2, 0.5);
     // Two captions on their track row, the way the Caption... button keys them.
-    panel->trackView()->setPlayhead(0.0);
-    panel->addCaption(QObject::tr("Skin"), 1.5);
-    panel->trackView()->setPlayhead(timeline->keyTimes().back() * 0.55);
-    panel->addCaption(QObject::tr("The skull beneath"), 2.0);
+    panel->addCaption(QObject::tr("Skin"), 1.5, 0.0);
+    panel->addCaption(QObject::tr("The skull beneath"), 2.0, timeline->keyTimes().back() * 0.55);
     window.timelinePanel()->scrubber()->setValue(int(timeline->frames().size()) / 3);
     if (!save(window, dir, "timeline.png")) return false;
 

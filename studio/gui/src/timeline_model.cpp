@@ -23,6 +23,7 @@ void TimelineModel::addKeyframe(const TransferFunction& tf, const QString& label
     thumbs_.emplace_back();
     // Linear by default: it answers at once; similarity is one click away per segment.
     if (keys_.size() > 1) segments_.push_back({timeline::TweenMethod::Linear, 10});
+    ++keyframeSerial_;
     bump();
     emit keyframesChanged();
 }
@@ -48,6 +49,7 @@ RemovedKeyframe TimelineModel::removeKeyframe(int index) {
     if (fisheyeFocus_ > index || fisheyeFocus_ >= int(keys_.size()))
         fisheyeFocus_ = std::max(0, fisheyeFocus_ - 1);
     lod_.clear();  // its indices named the old keyframes
+    ++keyframeSerial_;
     bump();
     emit keyframesChanged();
     setFrames({});
@@ -63,34 +65,43 @@ void TimelineModel::restoreKeyframe(const RemovedKeyframe& removed) {
         segments_.insert(segments_.begin() + removed.segmentIndex, removed.segment);
     fisheyeFocus_ = removed.fisheyeFocus;
     lod_ = removed.lod;
+    ++keyframeSerial_;
     bump();
     emit keyframesChanged();
     setFrames(removed.frames);
     emit durationsChanged();
 }
 
+namespace {
+
+bool sameSegment(const timeline::Segment& a, const timeline::Segment& b) {
+    return a.method == b.method && a.frames == b.frames && a.easing == b.easing;
+}
+
+}  // namespace
+
 void TimelineModel::setSegment(int index, const timeline::Segment& segment) {
     if (index < 0 || index >= int(segments_.size())) return;
-    const timeline::Segment& now = segments_[index];
-    if (now.method == segment.method && now.frames == segment.frames &&
-        now.easing == segment.easing)
-        return;
+    if (sameSegment(segments_[index], segment)) return;
     segments_[index] = segment;
     bump();
     emit segmentsChanged();
 }
 
 void TimelineModel::setSegments(const std::vector<timeline::Segment>& segments) {
-    if (segments.size() != segments_.size()) return;
-    bool same = true;
-    for (std::size_t i = 0; i < segments.size(); ++i)
-        same = same && segments[i].method == segments_[i].method &&
-               segments[i].frames == segments_[i].frames &&
-               segments[i].easing == segments_[i].easing;
-    if (same) return;
+    if (segments.size() != segments_.size() ||
+        std::equal(segments.begin(), segments.end(), segments_.begin(), sameSegment))
+        return;
     segments_ = segments;
     bump();
     emit segmentsChanged();
+}
+
+void TimelineModel::setSegmentFrames(const std::vector<int>& frames) {
+    if (frames.size() != segments_.size()) return;
+    std::vector<timeline::Segment> segments = segments_;
+    for (std::size_t i = 0; i < frames.size(); ++i) segments[i].frames = frames[i];
+    setSegments(segments);
 }
 
 std::vector<double> TimelineModel::segmentStarts() const {
@@ -211,6 +222,7 @@ void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     fps_ = animation.fps;
     fisheyeFocus_ = animation.fisheye ? animation.fisheye->focus : 0;
     fisheyeDistortion_ = animation.fisheye ? animation.fisheye->distortion : 0.0;
+    ++keyframeSerial_;
     bump();
     setFrames({});
     emit keyframesChanged();

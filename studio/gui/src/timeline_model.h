@@ -41,6 +41,9 @@ class TimelineModel : public QObject {
     void setSegment(int index, const timeline::Segment& segment);
     /// All segments at once (one change); ignored unless there are as many as now.
     void setSegments(const std::vector<timeline::Segment>& segments);
+    /// The frame counts alone of all segments (one change; methods and easings stay);
+    /// ignored unless there are as many as segments.
+    void setSegmentFrames(const std::vector<int>& frames);
     /// When each segment starts: its keyframe's time plus the keyframe's hold.
     [[nodiscard]] std::vector<double> segmentStarts() const;
     /// Seconds keyframe `index` stays on screen beyond its frame (>= 0).
@@ -89,6 +92,9 @@ class TimelineModel : public QObject {
     /// Counts every change of what the project file holds (keyframes, segments, holds, size,
     /// rate, fisheye, tracks): work started on one revision can tell that the timeline moved on.
     [[nodiscard]] quint64 revision() const { return revision_; }
+    /// Changes when the keyframes themselves change (added, removed, restored, replaced), not
+    /// with their settings: an undo step on segments can tell whether they are still its own.
+    [[nodiscard]] quint64 keyframeSerial() const { return keyframeSerial_; }
 
   signals:
     void keyframesChanged();
@@ -117,6 +123,7 @@ class TimelineModel : public QObject {
     int fisheyeFocus_ = 0;
     double fisheyeDistortion_ = 0.0;
     quint64 revision_ = 0;
+    quint64 keyframeSerial_ = 0;
 };
 
 }  // namespace tfs::gui

@@ -24,7 +24,6 @@
 
 #include "async_renderer.h"
 #include "camera_moves.h"
-#include "caption_dialog.h"
 #include "duration_ruler.h"
 #include "segment_table.h"
 #include "studio_model.h"
@@ -340,10 +339,14 @@ void TimelinePanel::connectTracks() {
         tr("Add a caption at the playhead, or edit the selected caption key (double-clicking a "
            "caption key edits it too); export with captions shows them"));
     connect(keyCaption_, &QPushButton::clicked, this, &TimelinePanel::openCaptionDialog);
-    connect(tracks_, &TrackView::captionActivated, this, [this](int index) {
-        tracks_->select(TrackView::CaptionRow, index);
-        openCaptionDialog();
-    });
+    // Queued: the dialog's event loop runs after the double-click's handler has returned.
+    connect(
+        tracks_, &TrackView::captionActivated, this,
+        [this](int index) {
+            tracks_->select(TrackView::CaptionRow, index);
+            openCaptionDialog();
+        },
+        Qt::QueuedConnection);
     cameraMove_->setText(tr("Camera move"));
     cameraMove_->setToolTip(
         tr("A turntable or an orbit to a standard view, from the playhead to "
@@ -374,17 +377,17 @@ void TimelinePanel::connectTracks() {
     });
 }
 
-void TimelinePanel::addTrackKey(AnyTrackKey key, const QString& text) {
+void TimelinePanel::addTrackKey(AnyTrackKey key, const QString& text, double t) {
     timeline::Tracks after = timeline_->tracks();
     std::string why;
-    const double t = tracks_->playhead();
     const int got = insertKey(after, std::move(key), t, timeline_->end(), true, why);
+    // One arg() for all: a caption's own %1 must not take the time.
+    const QString at = QString::number(t, 'f', 2);
     if (got < 0) {
-        emit studio_->error(
-            tr("%1 at %2 s: %3").arg(text).arg(t, 0, 'f', 2).arg(QString::fromStdString(why)));
+        emit studio_->error(tr("%1 at %2 s: %3").arg(text, at, QString::fromStdString(why)));
         return;
     }
-    pushTracks(after, tr("%1 at %2 s").arg(text).arg(t, 0, 'f', 2));
+    pushTracks(after, tr("%1 at %2 s").arg(text, at));
 }
 
 void TimelinePanel::pushTracks(const timeline::Tracks& after, const QString& text) {
@@ -394,62 +397,13 @@ void TimelinePanel::pushTracks(const timeline::Tracks& after, const QString& tex
 void TimelinePanel::keyCamera() {
     timeline::CameraKey key;
     key.camera = studio_->camera();
-    addTrackKey(key, tr("Key camera"));
+    addTrackKey(key, tr("Key camera"), tracks_->playhead());
 }
 
 void TimelinePanel::keyClipping() {
     timeline::ClippingKey key;
     key.clipping = studio_->clipping();
-    addTrackKey(key, tr("Key clipping"));
-}
-
-namespace {
-
-// Why a caption cannot be keyed as given; empty when it can.
-QString captionProblem(const QString& text, double duration) {
-    if (text.trimmed().isEmpty()) return QObject::tr("the text is blank");
-    if (!(duration > 0.0) || !std::isfinite(duration))
-        return QObject::tr("it must be shown for more than 0 s");
-    return {};
-}
-
-}  // namespace
-
-void TimelinePanel::addCaption(const QString& text, double duration) {
-    if (const QString why = captionProblem(text, duration); !why.isEmpty())
-        return emit studio_->error(tr("Caption: %1").arg(why));
-    timeline::CaptionKey key;
-    key.text = text.trimmed().toStdString();
-    key.duration = duration;
-    addTrackKey(key, tr("Caption \"%1\"").arg(text.trimmed()));
-}
-
-void TimelinePanel::editCaption(int index, const QString& text, double duration) {
-    timeline::Tracks after = timeline_->tracks();
-    if (index < 0 || index >= int(after.captions.size())) return;
-    if (const QString why = captionProblem(text, duration); !why.isEmpty())
-        return emit studio_->error(tr("Caption: %1").arg(why));
-    timeline::CaptionKey& key = after.captions[index];
-    key.text = text.trimmed().toStdString();
-    key.duration = duration;
-    pushTracks(after, tr("Edit caption at %1 s").arg(key.time, 0, 'f', 2));
-}
-
-void TimelinePanel::openCaptionDialog() {
-    const bool editing = tracks_->selectedRow() == TrackView::CaptionRow &&
-                         tracks_->selectedIndex() < int(timeline_->tracks().captions.size());
-    const int index = editing ? tracks_->selectedIndex() : -1;
-    timeline::CaptionKey key;
-    if (editing) key = timeline_->tracks().captions[index];
-    const double at = editing ? key.time : tracks_->playhead();
-    CaptionDialog dialog(editing ? tr("Caption at %1 s").arg(at, 0, 'f', 2)
-                                 : tr("New caption at %1 s").arg(at, 0, 'f', 2),
-                         key, this);
-    if (dialog.exec() != QDialog::Accepted) return;
-    if (editing)
-        editCaption(index, dialog.text(), dialog.duration());
-    else
-        addCaption(dialog.text(), dialog.duration());
+    addTrackKey(key, tr("Key clipping"), tracks_->playhead());
 }
 
 void TimelinePanel::addTurntable() {

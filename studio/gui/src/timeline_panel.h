@@ -71,9 +71,10 @@ class TimelinePanel : public QWidget {
     void keyCamera();
     /// The same for the studio's clipping on the clipping track (its keys share one shape).
     void keyClipping();
-    /// A caption of `text` (trimmed) shown for `duration` seconds at the playhead, replacing one
-    /// there; one undo step. error() for a blank text or a duration that is not positive.
-    void addCaption(const QString& text, double duration);
+    /// A caption of `text` (trimmed) shown for `duration` seconds at time t (s), replacing one
+    /// there; one undo step. error() for a blank text, a duration that is not positive or a
+    /// time outside the animation.
+    void addCaption(const QString& text, double duration, double t);
     /// Caption key `index` gets `text` and `duration` (its time stays); one undo step, checked
     /// as addCaption.
     void editCaption(int index, const QString& text, double duration);
@@ -100,8 +101,8 @@ class TimelinePanel : public QWidget {
     void connectRunner();
     void connectPlayback();
     void connectTracks();
-    /// Puts `key` at the playhead on its track as one undo step; error() when it cannot go.
-    void addTrackKey(AnyTrackKey key, const QString& text);
+    /// Puts `key` at time t on its track as one undo step; error() when it cannot go.
+    void addTrackKey(AnyTrackKey key, const QString& text, double t);
 
     void rebuildKeyframes();
     /// The tracks replaced by `after` as one undo step named `text`.

@@ -50,7 +50,11 @@ TrackView::TrackView(TimelineModel* timeline, QUndoStack* undo, QWidget* parent)
            "clipping or caption key, Ctrl+C / Ctrl+V copy it to the playhead; double-click a "
            "caption to edit it. Click elsewhere to move the playhead."));
     auto refresh = [this] {
-        if (selRow_ >= 0 && selIndex_ >= count(selRow_)) selRow_ = selIndex_ = -1;
+        if (selRow_ >= 0 && selIndex_ >= count(selRow_)) {
+            // The key went away (a merge, an undo): so does a drag of it.
+            selRow_ = selIndex_ = -1;
+            dragging_ = false;
+        }
         if (!tfDrag()) updateWarp();
         update();
     };
@@ -220,6 +224,8 @@ void TrackView::mousePressEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) return;
     const auto [row, index] = keyNear(event->position());
     if (row < 0) {
+        // Off the keys: nothing stays selected (Caption... then adds rather than edits).
+        select(-1, -1);
         setPlayhead(timeAt(event->position().x()));
         emit playheadMoved(playhead_);
         return;
@@ -238,7 +244,7 @@ void TrackView::mousePressEvent(QMouseEvent* event) {
 }
 
 void TrackView::mouseMoveEvent(QMouseEvent* event) {
-    if (!dragging_) return;
+    if (!dragging_ || selRow_ < 0) return;
     // A click is no move: the key keeps its exact time until the mouse really travels.
     travelled_ = travelled_ ||
                  std::abs(event->position().x() - pressX_) >= QApplication::startDragDistance();
@@ -254,21 +260,28 @@ void TrackView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void TrackView::mouseReleaseEvent(QMouseEvent* event) {
-    if (!dragging_) return;
+    if (!dragging_ || selRow_ < 0) {
+        dragging_ = false;
+        return;
+    }
     mouseMoveEvent(event);
     dragging_ = false;
     if (selRow_ == TfRow) {
         updateWarp();
         update();
-        const std::vector<timeline::Segment> after = timeline_->segments();
-        if (after.size() != dragSegments_.size() ||
-            std::equal(after.begin(), after.end(), dragSegments_.begin(),
-                       [](const auto& a, const auto& b) { return a.frames == b.frames; }))
-            return;
-        undo_->push(new SetSegmentsCommand(timeline_, dragSegments_, after,
-                                           tr("Move TF key %1 to %2 s")
-                                               .arg(selIndex_ + 1)
-                                               .arg(time(selRow_, selIndex_), 0, 'f', 2)));
+        const auto frameCounts = [](const std::vector<timeline::Segment>& segments) {
+            std::vector<int> frames;
+            for (const auto& s : segments) frames.push_back(s.frames);
+            return frames;
+        };
+        const std::vector<int> before = frameCounts(dragSegments_);
+        const std::vector<int> after = frameCounts(timeline_->segments());
+        if (after == before) return;
+        undo_->push(new SetSegmentFramesCommand(
+            timeline_, before, after,
+            tr("Move TF key %1 to %2 s")
+                .arg(QString::number(selIndex_ + 1),
+                     QString::number(time(selRow_, selIndex_), 'f', 2))));
         return;
     }
     const double before = keyTime(dragStart_, kindOfRow(selRow_), selIndex_);

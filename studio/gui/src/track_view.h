@@ -87,9 +87,9 @@ class TrackView : public QWidget {
     bool travelled_ = false;  ///< the drag went beyond the start distance: a move, not a click
     double pressX_ = 0;
     timeline::Tracks dragStart_;
-    std::vector<timeline::Segment> dragSegments_;  ///< a TF key's drag: the segments before it
-    std::vector<double> dragStarts_;               ///< and when they started
-    double dragSpan_ = 1;                          ///< and the axis's span
+    std::vector<timeline::Segment> dragSegments_;  ///< a TF key's drag: the segments at the press
+    std::vector<double> dragStarts_;               ///< when they started then
+    double dragSpan_ = 1;                          ///< the axis's span then
     [[nodiscard]] bool tfDrag() const { return dragging_ && selRow_ == TfRow; }
     std::optional<AnyTrackKey> clipboard_;
     std::vector<double> storyEdges_, shownEdges_;  ///< frame starts and the end; empty: no warp

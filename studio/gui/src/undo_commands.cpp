@@ -58,16 +58,21 @@ SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks bef
 void SetTracksCommand::undo() { timeline_->setTracks(before_); }
 void SetTracksCommand::redo() { timeline_->setTracks(after_); }
 
-SetSegmentsCommand::SetSegmentsCommand(TimelineModel* timeline,
-                                       std::vector<timeline::Segment> before,
-                                       std::vector<timeline::Segment> after, const QString& text)
+SetSegmentFramesCommand::SetSegmentFramesCommand(TimelineModel* timeline, std::vector<int> before,
+                                                 std::vector<int> after, const QString& text)
     : QUndoCommand(text),
       timeline_(timeline),
+      keyframes_(timeline->keyframeSerial()),
       before_(std::move(before)),
       after_(std::move(after)) {}
 
-void SetSegmentsCommand::undo() { timeline_->setSegments(before_); }
-void SetSegmentsCommand::redo() { timeline_->setSegments(after_); }
+void SetSegmentFramesCommand::apply(const std::vector<int>& frames) {
+    if (timeline_->keyframeSerial() != keyframes_) return setObsolete(true);
+    timeline_->setSegmentFrames(frames);
+}
+
+void SetSegmentFramesCommand::undo() { apply(before_); }
+void SetSegmentFramesCommand::redo() { apply(after_); }
 
 SetClippingCommand::SetClippingCommand(StudioModel* model, Clipping before, Clipping after,
                                        const QString& text)

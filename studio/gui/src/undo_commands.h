@@ -82,18 +82,22 @@ class SetTracksCommand : public QUndoCommand {
     timeline::Tracks before_, after_;
 };
 
-/// The segments' frames changed by moving a TF key on the track rows. Undo and redo leave a
-/// timeline with another number of segments (a keyframe added or removed since) alone.
-class SetSegmentsCommand : public QUndoCommand {
+/// The segments' frame counts changed by moving a TF key on the track rows; their methods and
+/// easings (edited in the segment table, outside the undo stack) are left as they are then.
+/// Once the keyframes changed (added, removed, merged) the counts belong to other segments:
+/// undoing or redoing then changes nothing and drops the step, as SetClippingCommand does.
+class SetSegmentFramesCommand : public QUndoCommand {
   public:
-    SetSegmentsCommand(TimelineModel* timeline, std::vector<timeline::Segment> before,
-                       std::vector<timeline::Segment> after, const QString& text);
+    SetSegmentFramesCommand(TimelineModel* timeline, std::vector<int> before,
+                            std::vector<int> after, const QString& text);
     void undo() override;
     void redo() override;
 
   private:
+    void apply(const std::vector<int>& frames);
     TimelineModel* timeline_;
-    std::vector<timeline::Segment> before_, after_;
+    quint64 keyframes_;  ///< TimelineModel::keyframeSerial when made
+    std::vector<int> before_, after_;
 };
 
 /// A change of the studio's clipping: a field of the clipping panel or a whole handle drag.
