@@ -1,12 +1,14 @@
 // The track rows of the timeline as a user meets them: keys placed at the playhead, dragged in
 // time (never onto or past a neighbour), copied, pasted and deleted, each one undo step, and the
 // keyed tracks saved in the project file and read back.
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QtTest>
@@ -15,6 +17,7 @@
 #include "caption_dialog.h"
 #include "gui_test_support.h"
 #include "message_bar.h"
+#include "segment_table.h"
 #include "tfs/core/camera.h"
 #include "tfs/core/views.h"
 #include "tfs/tf/tf_io.h"
@@ -41,6 +44,7 @@ class TracksTest : public QObject {
     void deleteIsOneUndoStep();
     void clickingATfKeySelectsItsKeyframe();
     void draggingATfKeyMovesItByWholeFrames();
+    void segmentTableEditsAreUndoSteps();
     void keyedTracksAreSavedAndReloaded();
     void scrubbingShowsTheTracksAtFullResolution();
     void turntableIsOneAction();
@@ -271,6 +275,39 @@ void TracksTest::draggingATfKeyMovesItByWholeFrames() {
     const int count = undo->count();
     undo->undo();
     QCOMPARE(frames(), moved);
+    QCOMPARE(undo->count(), count - 1);
+}
+
+// The segment table's edits are undo steps: the spin box's steps on one segment merge into one,
+// a method change is another; once the keyframes change the steps are dropped.
+void TracksTest::segmentTableEditsAreUndoSteps() {
+    SegmentTable* table = window_->timelinePanel()->segmentTable();
+    auto* frames = qobject_cast<QSpinBox*>(table->cellWidget(0, SegmentTable::FramesColumn));
+    auto* method = qobject_cast<QComboBox*>(table->cellWidget(0, SegmentTable::MethodColumn));
+    QVERIFY(frames && method);
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    for (int i = 0; i < 3; ++i) frames->stepUp();
+    QCOMPARE(timeline_->segments()[0].frames, 13);
+    QCOMPARE(undo->index(), steps + 1);
+    method->setCurrentIndex(method->findData(int(timeline::TweenMethod::OptimalTransport)));
+    QCOMPARE(timeline_->segments()[0].method, timeline::TweenMethod::OptimalTransport);
+    QCOMPARE(undo->index(), steps + 2);
+    undo->undo();
+    QCOMPARE(timeline_->segments()[0].method, timeline::TweenMethod::Linear);
+    QCOMPARE(timeline_->segments()[0].frames, 13);
+    QCOMPARE(table->segment(0).method, timeline::TweenMethod::Linear);  // the table follows
+    undo->undo();
+    QCOMPARE(timeline_->segments()[0].frames, 10);
+    QCOMPARE(frames->value(), 10);
+    undo->redo();
+    QCOMPARE(timeline_->segments()[0].frames, 13);
+    // Another keyframe: the step is another segment's now, and undo drops it.
+    timeline_->addKeyframe(loadTransferFunction(samplePath("tf/ct-bone.json").toStdString()),
+                           "third");
+    const int count = undo->count();
+    undo->undo();
+    QCOMPARE(timeline_->segments()[0].frames, 13);
     QCOMPARE(undo->count(), count - 1);
 }
 

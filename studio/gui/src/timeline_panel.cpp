@@ -25,6 +25,7 @@
 #include "async_renderer.h"
 #include "camera_moves.h"
 #include "duration_ruler.h"
+#include "method_names.h"
 #include "segment_table.h"
 #include "studio_model.h"
 #include "tfs/core/error.h"
@@ -208,7 +209,21 @@ void TimelinePanel::connectKeyframes() {
         showSettings();
     });
     connect(keys_, &QListWidget::itemSelectionChanged, this, &TimelinePanel::updateVotes);
-    connect(table_, &SegmentTable::segmentEdited, timeline_, &TimelineModel::setSegment);
+    connect(table_, &SegmentTable::segmentEdited, this,
+            [this](int index, const timeline::Segment& after) {
+                const auto& segments = timeline_->segments();
+                if (index < 0 || index >= int(segments.size())) return;
+                const timeline::Segment before = segments[index];
+                if (before.method == after.method && before.frames == after.frames &&
+                    before.easing == after.easing)
+                    return;
+                studio_->undoStack()->push(new SetSegmentCommand(
+                    timeline_, index, before, after,
+                    tr("Segment %1: %2, %3 frames, %4")
+                        .arg(QString::number(index + 1), methodName(after.method),
+                             QString::number(after.frames),
+                             QString::fromLatin1(timeline::toString(after.easing)))));
+            });
     connect(timeline_, &TimelineModel::segmentsChanged, this,
             [this] { table_->setSegments(timeline_->segments()); });
     connect(timeline_, &TimelineModel::keyframesChanged, this, [this] {

@@ -58,6 +58,37 @@ SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks bef
 void SetTracksCommand::undo() { timeline_->setTracks(before_); }
 void SetTracksCommand::redo() { timeline_->setTracks(after_); }
 
+SetSegmentCommand::SetSegmentCommand(TimelineModel* timeline, int index, timeline::Segment before,
+                                     timeline::Segment after, const QString& text)
+    : QUndoCommand(text),
+      timeline_(timeline),
+      index_(index),
+      keyframes_(timeline->keyframeSerial()),
+      before_(before),
+      after_(after) {}
+
+void SetSegmentCommand::apply(const timeline::Segment& segment) {
+    if (timeline_->keyframeSerial() != keyframes_) return setObsolete(true);
+    timeline_->setSegment(index_, segment);
+}
+
+void SetSegmentCommand::undo() { apply(before_); }
+void SetSegmentCommand::redo() { apply(after_); }
+
+bool SetSegmentCommand::mergeWith(const QUndoCommand* other) {
+    // Only runs of frame counts merge (a spin box's steps); a method or an easing is its own step.
+    const auto framesOnly = [](const SetSegmentCommand& c) {
+        return c.before_.method == c.after_.method && c.before_.easing == c.after_.easing;
+    };
+    const auto* next = dynamic_cast<const SetSegmentCommand*>(other);
+    if (!next || next->index_ != index_ || next->keyframes_ != keyframes_ || !framesOnly(*this) ||
+        !framesOnly(*next))
+        return false;
+    after_ = next->after_;
+    setText(next->text());
+    return true;
+}
+
 SetSegmentFramesCommand::SetSegmentFramesCommand(TimelineModel* timeline, std::vector<int> before,
                                                  std::vector<int> after, const QString& text)
     : QUndoCommand(text),

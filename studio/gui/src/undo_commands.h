@@ -82,8 +82,28 @@ class SetTracksCommand : public QUndoCommand {
     timeline::Tracks before_, after_;
 };
 
+/// A segment's method, frames or easing as set in the segment table. Successive frame counts of
+/// one segment (each step of a spin box) merge into one undo step. Once the keyframes changed, the
+/// segment is another's: undo and redo then change nothing and drop the step.
+class SetSegmentCommand : public QUndoCommand {
+  public:
+    SetSegmentCommand(TimelineModel* timeline, int index, timeline::Segment before,
+                      timeline::Segment after, const QString& text);
+    void undo() override;
+    void redo() override;
+    [[nodiscard]] int id() const override { return 0x5e6; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+  private:
+    void apply(const timeline::Segment& segment);
+    TimelineModel* timeline_;
+    int index_;
+    quint64 keyframes_;  ///< TimelineModel::keyframeSerial when made
+    timeline::Segment before_, after_;
+};
+
 /// The segments' frame counts changed by moving a TF key on the track rows; their methods and
-/// easings (edited in the segment table, outside the undo stack) are left as they are then.
+/// easings are left as they are then.
 /// Once the keyframes changed (added, removed, merged) the counts belong to other segments:
 /// undoing or redoing then changes nothing and drops the step, as SetClippingCommand does.
 class SetSegmentFramesCommand : public QUndoCommand {
