@@ -45,6 +45,7 @@ class TracksTest : public QObject {
     void clickingATfKeySelectsItsKeyframe();
     void draggingATfKeyMovesItByWholeFrames();
     void segmentTableEditsAreUndoSteps();
+    void addingAKeyframeIsAnUndoStep();
     void keyedTracksAreSavedAndReloaded();
     void scrubbingShowsTheTracksAtFullResolution();
     void turntableIsOneAction();
@@ -309,6 +310,32 @@ void TracksTest::segmentTableEditsAreUndoSteps() {
     undo->undo();
     QCOMPARE(timeline_->segments()[0].frames, 13);
     QCOMPARE(undo->count(), count - 1);
+}
+
+// "Add target as keyframe" is an undo step, and the steps before it still undo after it is
+// undone (their segments are the same again).
+void TracksTest::addingAKeyframeIsAnUndoStep() {
+    QVERIFY(window_->model()->targetTf());
+    SegmentTable* table = window_->timelinePanel()->segmentTable();
+    auto* frames = qobject_cast<QSpinBox*>(table->cellWidget(0, SegmentTable::FramesColumn));
+    QVERIFY(frames);
+    QUndoStack* undo = window_->model()->undoStack();
+    const int steps = undo->index();
+    frames->setValue(12);
+    window_->timelinePanel()->addTargetAsKeyframe();
+    QCOMPARE(int(timeline_->keyframes().size()), 3);
+    QCOMPARE(undo->index(), steps + 2);
+    undo->undo();
+    QCOMPARE(int(timeline_->keyframes().size()), 2);
+    QCOMPARE(int(timeline_->segments().size()), 1);
+    undo->undo();
+    QCOMPARE(timeline_->segments()[0].frames, 10);
+    undo->redo();
+    undo->redo();
+    QCOMPARE(timeline_->segments()[0].frames, 12);
+    QCOMPARE(int(timeline_->keyframes().size()), 3);
+    QCOMPARE(QString::fromStdString(timeline_->keyframes()[2].label), QString("key 3"));
+    QCOMPARE(undo->index(), steps + 2);
 }
 
 void TracksTest::keyedTracksAreSavedAndReloaded() {

@@ -23,7 +23,7 @@ void TimelineModel::addKeyframe(const TransferFunction& tf, const QString& label
     thumbs_.emplace_back();
     // Linear by default: it answers at once; similarity is one click away per segment.
     if (keys_.size() > 1) segments_.push_back({timeline::TweenMethod::Linear, 10});
-    ++keyframeSerial_;
+    keyframeSerial_ = ++serials_;
     bump();
     emit keyframesChanged();
 }
@@ -49,7 +49,7 @@ RemovedKeyframe TimelineModel::removeKeyframe(int index) {
     if (fisheyeFocus_ > index || fisheyeFocus_ >= int(keys_.size()))
         fisheyeFocus_ = std::max(0, fisheyeFocus_ - 1);
     lod_.clear();  // its indices named the old keyframes
-    ++keyframeSerial_;
+    keyframeSerial_ = ++serials_;
     bump();
     emit keyframesChanged();
     setFrames({});
@@ -65,7 +65,7 @@ void TimelineModel::restoreKeyframe(const RemovedKeyframe& removed) {
         segments_.insert(segments_.begin() + removed.segmentIndex, removed.segment);
     fisheyeFocus_ = removed.fisheyeFocus;
     lod_ = removed.lod;
-    ++keyframeSerial_;
+    keyframeSerial_ = ++serials_;
     bump();
     emit keyframesChanged();
     setFrames(removed.frames);
@@ -222,7 +222,7 @@ void TimelineModel::setFromAnimation(const timeline::Animation& animation) {
     fps_ = animation.fps;
     fisheyeFocus_ = animation.fisheye ? animation.fisheye->focus : 0;
     fisheyeDistortion_ = animation.fisheye ? animation.fisheye->distortion : 0.0;
-    ++keyframeSerial_;
+    keyframeSerial_ = ++serials_;
     bump();
     setFrames({});
     emit keyframesChanged();

@@ -95,6 +95,9 @@ class TimelineModel : public QObject {
     /// Changes when the keyframes themselves change (added, removed, restored, replaced), not
     /// with their settings: an undo step on segments can tell whether they are still its own.
     [[nodiscard]] quint64 keyframeSerial() const { return keyframeSerial_; }
+    /// For undo commands of keyframe changes: the serial their change had when first made, so
+    /// that the steps around them still recognise their segments after an undo or a redo.
+    void setKeyframeSerial(quint64 serial) { keyframeSerial_ = serial; }
 
   signals:
     void keyframesChanged();
@@ -124,6 +127,7 @@ class TimelineModel : public QObject {
     double fisheyeDistortion_ = 0.0;
     quint64 revision_ = 0;
     quint64 keyframeSerial_ = 0;
+    quint64 serials_ = 0;  ///< the last serial handed out: a change never reuses one
 };
 
 }  // namespace tfs::gui

@@ -512,8 +512,9 @@ void TimelinePanel::addTargetAsKeyframe() {
         emit studio_->error(tr("No target TF yet: open a volume and add a source first"));
         return;
     }
-    timeline_->addKeyframe(*studio_->targetTf(),
-                           tr("key %1").arg(timeline_->keyframes().size() + 1));
+    const QString label = tr("key %1").arg(timeline_->keyframes().size() + 1);
+    studio_->undoStack()->push(new AddKeyframeCommand(timeline_, *studio_->targetTf(), label,
+                                                      tr("Add keyframe %1").arg(label)));
 }
 
 void TimelinePanel::removeKeyframe() {

@@ -45,8 +45,42 @@ RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyfra
                                              const QString& text)
     : QUndoCommand(text), timeline_(timeline), keyframe_(keyframe) {}
 
-void RemoveKeyframeCommand::undo() { timeline_->restoreKeyframe(removed_); }
-void RemoveKeyframeCommand::redo() { removed_ = timeline_->removeKeyframe(keyframe_); }
+// A keyframe step applies only to the keyframes it left (after_) or found (before_): another
+// change of them since (a merge, a project opened) makes it obsolete.
+void RemoveKeyframeCommand::undo() {
+    if (timeline_->keyframeSerial() != after_) return setObsolete(true);
+    timeline_->restoreKeyframe(removed_);
+    timeline_->setKeyframeSerial(before_);
+}
+
+void RemoveKeyframeCommand::redo() {
+    if (after_ != 0 && timeline_->keyframeSerial() != before_) return setObsolete(true);
+    if (after_ == 0) before_ = timeline_->keyframeSerial();
+    removed_ = timeline_->removeKeyframe(keyframe_);
+    if (after_ == 0) after_ = timeline_->keyframeSerial();
+    timeline_->setKeyframeSerial(after_);
+}
+
+AddKeyframeCommand::AddKeyframeCommand(TimelineModel* timeline, TransferFunction tf, QString label,
+                                       const QString& text)
+    : QUndoCommand(text), timeline_(timeline), tf_(std::move(tf)), label_(std::move(label)) {}
+
+void AddKeyframeCommand::undo() {
+    if (timeline_->keyframeSerial() != after_) return setObsolete(true);
+    removed_ = timeline_->removeKeyframe(int(timeline_->keyframes().size()) - 1);
+    timeline_->setKeyframeSerial(before_);
+}
+
+void AddKeyframeCommand::redo() {
+    if (after_ != 0 && timeline_->keyframeSerial() != before_) return setObsolete(true);
+    if (after_ == 0) before_ = timeline_->keyframeSerial();
+    if (removed_.index < 0)
+        timeline_->addKeyframe(tf_, label_);
+    else
+        timeline_->restoreKeyframe(removed_);
+    if (after_ == 0) after_ = timeline_->keyframeSerial();
+    timeline_->setKeyframeSerial(after_);
+}
 
 SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks before,
                                    timeline::Tracks after, const QString& text)

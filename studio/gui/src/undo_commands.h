@@ -66,6 +66,24 @@ class RemoveKeyframeCommand : public QUndoCommand {
     TimelineModel* timeline_;
     int keyframe_;
     RemovedKeyframe removed_;
+    quint64 before_ = 0, after_ = 0;  ///< keyframe serials around the removal; after_ 0: not yet
+};
+
+/// Adds a keyframe at the end ("Add target as keyframe"); undo removes it with its segment, redo
+/// puts it back as it was (thumbnail included).
+class AddKeyframeCommand : public QUndoCommand {
+  public:
+    AddKeyframeCommand(TimelineModel* timeline, TransferFunction tf, QString label,
+                       const QString& text);
+    void undo() override;
+    void redo() override;
+
+  private:
+    TimelineModel* timeline_;
+    TransferFunction tf_;
+    QString label_;
+    RemovedKeyframe removed_;         ///< index -1 until the first undo
+    quint64 before_ = 0, after_ = 0;  ///< keyframe serials around the addition; after_ 0: not yet
 };
 
 /// A change of the camera, clipping or caption tracks (a key moved, added, pasted or deleted):
