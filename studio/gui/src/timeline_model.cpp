@@ -72,26 +72,16 @@ void TimelineModel::restoreKeyframe(const RemovedKeyframe& removed) {
     emit durationsChanged();
 }
 
-namespace {
-
-bool sameSegment(const timeline::Segment& a, const timeline::Segment& b) {
-    return a.method == b.method && a.frames == b.frames && a.easing == b.easing;
-}
-
-}  // namespace
-
 void TimelineModel::setSegment(int index, const timeline::Segment& segment) {
     if (index < 0 || index >= int(segments_.size())) return;
-    if (sameSegment(segments_[index], segment)) return;
+    if (segments_[index] == segment) return;
     segments_[index] = segment;
     bump();
     emit segmentsChanged();
 }
 
 void TimelineModel::setSegments(const std::vector<timeline::Segment>& segments) {
-    if (segments.size() != segments_.size() ||
-        std::equal(segments.begin(), segments.end(), segments_.begin(), sameSegment))
-        return;
+    if (segments.size() != segments_.size() || segments == segments_) return;
     segments_ = segments;
     bump();
     emit segmentsChanged();

@@ -214,9 +214,7 @@ void TimelinePanel::connectKeyframes() {
                 const auto& segments = timeline_->segments();
                 if (index < 0 || index >= int(segments.size())) return;
                 const timeline::Segment before = segments[index];
-                if (before.method == after.method && before.frames == after.frames &&
-                    before.easing == after.easing)
-                    return;
+                if (before == after) return;
                 studio_->undoStack()->push(new SetSegmentCommand(
                     timeline_, index, before, after,
                     tr("Segment %1: %2, %3 frames, %4")

@@ -55,6 +55,7 @@ struct Segment {
     TweenMethod method = TweenMethod::Similarity;
     int frames = 10;
     Easing easing = Easing::Linear;
+    friend bool operator==(const Segment&, const Segment&) = default;
 };
 
 struct LodMerge {
