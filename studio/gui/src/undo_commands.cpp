@@ -41,45 +41,41 @@ SetHoldCommand::SetHoldCommand(TimelineModel* timeline, int keyframe, double bef
 void SetHoldCommand::undo() { timeline_->setHold(keyframe_, before_); }
 void SetHoldCommand::redo() { timeline_->setHold(keyframe_, after_); }
 
-RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyframe,
-                                             const QString& text)
-    : QUndoCommand(text), timeline_(timeline), keyframe_(keyframe) {}
-
-// A keyframe step applies only to the keyframes it left (after_) or found (before_): another
-// change of them since (a merge, a project opened) makes it obsolete.
-void RemoveKeyframeCommand::undo() {
+void KeyframeChangeCommand::undo() {
     if (timeline_->keyframeSerial() != after_) return setObsolete(true);
-    timeline_->restoreKeyframe(removed_);
+    revert();
     timeline_->setKeyframeSerial(before_);
 }
 
-void RemoveKeyframeCommand::redo() {
-    if (after_ != 0 && timeline_->keyframeSerial() != before_) return setObsolete(true);
-    if (after_ == 0) before_ = timeline_->keyframeSerial();
-    removed_ = timeline_->removeKeyframe(keyframe_);
-    if (after_ == 0) after_ = timeline_->keyframeSerial();
+void KeyframeChangeCommand::redo() {
+    const bool first = after_ == 0;
+    if (!first && timeline_->keyframeSerial() != before_) return setObsolete(true);
+    if (first) before_ = timeline_->keyframeSerial();
+    change();
+    if (first) after_ = timeline_->keyframeSerial();
     timeline_->setKeyframeSerial(after_);
 }
 
+RemoveKeyframeCommand::RemoveKeyframeCommand(TimelineModel* timeline, int keyframe,
+                                             const QString& text)
+    : KeyframeChangeCommand(timeline, text), keyframe_(keyframe) {}
+
+void RemoveKeyframeCommand::change() { removed_ = timeline_->removeKeyframe(keyframe_); }
+void RemoveKeyframeCommand::revert() { timeline_->restoreKeyframe(removed_); }
+
 AddKeyframeCommand::AddKeyframeCommand(TimelineModel* timeline, TransferFunction tf, QString label,
                                        const QString& text)
-    : QUndoCommand(text), timeline_(timeline), tf_(std::move(tf)), label_(std::move(label)) {}
+    : KeyframeChangeCommand(timeline, text), tf_(std::move(tf)), label_(std::move(label)) {}
 
-void AddKeyframeCommand::undo() {
-    if (timeline_->keyframeSerial() != after_) return setObsolete(true);
-    removed_ = timeline_->removeKeyframe(int(timeline_->keyframes().size()) - 1);
-    timeline_->setKeyframeSerial(before_);
-}
-
-void AddKeyframeCommand::redo() {
-    if (after_ != 0 && timeline_->keyframeSerial() != before_) return setObsolete(true);
-    if (after_ == 0) before_ = timeline_->keyframeSerial();
+void AddKeyframeCommand::change() {
     if (removed_.index < 0)
         timeline_->addKeyframe(tf_, label_);
     else
         timeline_->restoreKeyframe(removed_);
-    if (after_ == 0) after_ = timeline_->keyframeSerial();
-    timeline_->setKeyframeSerial(after_);
+}
+
+void AddKeyframeCommand::revert() {
+    removed_ = timeline_->removeKeyframe(int(timeline_->keyframes().size()) - 1);
 }
 
 SetTracksCommand::SetTracksCommand(TimelineModel* timeline, timeline::Tracks before,

@@ -55,35 +55,51 @@ class SetHoldCommand : public QUndoCommand {
     double before_, after_;
 };
 
-/// Removes a keyframe; undo puts it back with its segment, thumbnail and the tweens of before.
-class RemoveKeyframeCommand : public QUndoCommand {
+/// A change of the keyframes themselves. It applies only to the keyframes it left (undo) or
+/// found (redo): another change of them since (a merge, a project opened) makes it obsolete.
+/// It puts back the keyframe serial it had, so that the segment steps around it still
+/// recognise their segments.
+class KeyframeChangeCommand : public QUndoCommand {
   public:
-    RemoveKeyframeCommand(TimelineModel* timeline, int keyframe, const QString& text);
-    void undo() override;
-    void redo() override;
+    void undo() final;
+    void redo() final;
+
+  protected:
+    KeyframeChangeCommand(TimelineModel* timeline, const QString& text)
+        : QUndoCommand(text), timeline_(timeline) {}
+    virtual void change() = 0;
+    virtual void revert() = 0;
+    TimelineModel* timeline_;
 
   private:
-    TimelineModel* timeline_;
+    quint64 before_ = 0, after_ = 0;  ///< serials around the change; after_ 0: not made yet
+};
+
+/// Removes a keyframe; undo puts it back with its segment, thumbnail and the tweens of before.
+class RemoveKeyframeCommand : public KeyframeChangeCommand {
+  public:
+    RemoveKeyframeCommand(TimelineModel* timeline, int keyframe, const QString& text);
+
+  private:
+    void change() override;
+    void revert() override;
     int keyframe_;
     RemovedKeyframe removed_;
-    quint64 before_ = 0, after_ = 0;  ///< keyframe serials around the removal; after_ 0: not yet
 };
 
 /// Adds a keyframe at the end ("Add target as keyframe"); undo removes it with its segment, redo
 /// puts it back as it was (thumbnail included).
-class AddKeyframeCommand : public QUndoCommand {
+class AddKeyframeCommand : public KeyframeChangeCommand {
   public:
     AddKeyframeCommand(TimelineModel* timeline, TransferFunction tf, QString label,
                        const QString& text);
-    void undo() override;
-    void redo() override;
 
   private:
-    TimelineModel* timeline_;
+    void change() override;
+    void revert() override;
     TransferFunction tf_;
     QString label_;
-    RemovedKeyframe removed_;         ///< index -1 until the first undo
-    quint64 before_ = 0, after_ = 0;  ///< keyframe serials around the addition; after_ 0: not yet
+    RemovedKeyframe removed_;  ///< index -1 until the first undo
 };
 
 /// A change of the camera, clipping or caption tracks (a key moved, added, pasted or deleted):
