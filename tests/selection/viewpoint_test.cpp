@@ -94,6 +94,20 @@ TEST(Viewpoint, CandidatesCoverTheSphereEvenly) {
     EXPECT_THROW(sphereCandidates(0), InputError);
 }
 
+// Mean score of the views across the spheres' axis (x) minus that of the views along it.
+double acrossMinusAlong(const ViewpointResult& r) {
+    double across = 0, along = 0;
+    int nAcross = 0, nAlong = 0;
+    for (const auto& v : r.ranked) {
+        const double a = angleDeg(toEye(v.camera), {1, 0, 0});
+        if (a > 75 && a < 105) across += v.score, ++nAcross;
+        if (a < 30 || a > 150) along += v.score, ++nAlong;
+    }
+    EXPECT_GT(nAcross, 0);
+    EXPECT_GT(nAlong, 0);
+    return across / std::max(nAcross, 1) - along / std::max(nAlong, 1);
+}
+
 TEST(Viewpoint, BestViewOfTwoSpheresIsAcrossTheirAxis) {
     Scene s;
     ViewpointOptions o;
@@ -112,30 +126,7 @@ TEST(Viewpoint, BestViewOfTwoSpheresIsAcrossTheirAxis) {
     const double worst = angleDeg(toEye(r.ranked.back().camera), {1, 0, 0});
     EXPECT_TRUE(worst < 30.0 || worst > 150.0) << worst;
     EXPECT_GT(r.best().score, r.ranked.back().score + 0.05);
-    double across = 0, along = 0;
-    int nAcross = 0, nAlong = 0;
-    for (const auto& v : r.ranked) {
-        const double a = angleDeg(toEye(v.camera), {1, 0, 0});
-        if (a > 75 && a < 105) across += v.score, ++nAcross;
-        if (a < 30 || a > 150) along += v.score, ++nAlong;
-    }
-    ASSERT_GT(nAcross, 0);
-    ASSERT_GT(nAlong, 0);
-    EXPECT_GT(across / nAcross, along / nAlong + 0.02);
-}
-
-// Mean score of the views across the spheres' axis (x) minus that of the views along it.
-double acrossMinusAlong(const ViewpointResult& r) {
-    double across = 0, along = 0;
-    int nAcross = 0, nAlong = 0;
-    for (const auto& v : r.ranked) {
-        const double a = angleDeg(toEye(v.camera), {1, 0, 0});
-        if (a > 75 && a < 105) across += v.score, ++nAcross;
-        if (a < 30 || a > 150) along += v.score, ++nAlong;
-    }
-    EXPECT_GT(nAcross, 0);
-    EXPECT_GT(nAlong, 0);
-    return across / std::max(nAcross, 1) - along / std::max(nAlong, 1);
+    EXPECT_GT(acrossMinusAlong(r), 0.02);
 }
 
 // A clip plane through the middle leaves one sphere: nothing hides anything any more, so views
